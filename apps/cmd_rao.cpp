@@ -24,6 +24,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/towing_tank.h"
+#include "hydro/database_loader.h"
+#include "hydro/linear_model.h"
 #include "ocean/constants.h"
 
 #ifndef SEAWAY_VERSION
@@ -258,6 +260,14 @@ int cmd_rao(const std::vector<std::string>& args) {
                                             eq.hydrostatics.volume_m3 / (ext.x() * ext.y() * T)};
   }
   const double L = particulars->length_m;
+  // the hull's hydrodynamic database (through the loader apps/main.cpp installs): the physics
+  // (engine radiation/diffraction elements) and the linear model (hydro::LinearModel) both use
+  // it; without one, both use the hull file's constant estimates
+  const std::shared_ptr<const hydro::Database> db = hull ? hydro::load_database(*hull) : nullptr;
+  const std::string hydro_label =
+      !hull ? std::string()
+            : (db ? std::string(hydro::method_name(db->method)) + ": " + db->label
+                  : std::string("constant estimates (hull file)"));
 
   const auto fns = parse_sweep(a.str("fn"), "--fn");
   auto headings = parse_sweep(a.str("heading"), "--heading");
@@ -358,6 +368,7 @@ int cmd_rao(const std::vector<std::string>& args) {
           if ((c.index % shard.n) != shard.k - 1) continue;
           RaoCaseResult r;
           r.c = c;
+          r.hydrodynamics = hydro_label;
           results.push_back(r);
         }
 
@@ -380,8 +391,12 @@ int cmd_rao(const std::vector<std::string>& args) {
           buoyancy::LinearModelOptions lo;
           lo.extra_stiffness = rs.stiffness;
           lo.extra_damping = rs.damping;
-          const buoyancy::LinearModel lm(*hull, r.c.speed_m_s, lo);
-          const buoyancy::Vector6c x = lm.response(r.c.omega_rad_s, mu);
+          hydro::LinearModelOptions ho;
+          ho.panel = lo;
+          ho.interpolation.frequency_tail = true;  // the documented tail outside the data
+          ho.interpolation.hold_speed = true;
+          const hydro::LinearModel lm(*hull, db.get(), r.c.speed_m_s, ho);
+          const auto x = lm.response(r.c.omega_rad_s, mu);
           const int idx[3] = {2, 4, 3};  // heave, pitch, roll
           for (int d = 0; d < 3; ++d) {
             r.linear.amp[d] = std::abs(x(idx[d]));
@@ -483,7 +498,8 @@ int cmd_rao(const std::vector<std::string>& args) {
                         {"steepness", steep},
                         {"physics", !a.flag_set("no-physics")},
                         {"reference", a.given("reference") ? a.str("reference") : ""},
-                        {"cases_total", index}};
+                        {"cases_total", index},
+                        {"hydrodynamics", hydro_label}};
   if (a.given("shard")) {
     run["shard"] = a.str("shard");
     run["cases_in_shard"] = results.size();

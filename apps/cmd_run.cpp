@@ -54,6 +54,7 @@ void print_profile(const engine::RunResult& r, bool json) {
   for (const auto& [name, s] : rows)
     std::fprintf(out, "  %-16s %9.2f us %6.1f %%\n", name, 1e6 * s / n,
                  p.step_s > 0 ? 100.0 * s / p.step_s : 0.0);
+}
 
 // Partial recordings of runs that were killed (SIGKILL, a crash): the temporary
 // ".<name>.tmp<pid>" files of core/atomic_file.h whose process is gone. Each is renamed to

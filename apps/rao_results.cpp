@@ -224,18 +224,26 @@ bool roll_zero_by_symmetry(const std::vector<RaoCaseResult>& rs) {
 
 namespace {
 
-// legends in words
-const char* model_legend(RaoModel m) {
+// legends in words, with the hydrodynamic model each curve used
+std::string model_legend(RaoModel m, const std::string& hydro) {
+  const std::string h = hydro.empty() ? std::string() : " [" + hydro + "]";
   switch (m) {
     case RaoModel::kPhysics:
-      return "physics (towing tank)";
+      return "physics (towing tank)" + h;
     case RaoModel::kLinear:
-      return "linear model";
+      return "linear model" + h;
     case RaoModel::kClosedForm:
-      return "closed form (Jensen et al. 2004)";
+      return "closed form (Jensen et al. 2004) [its own estimates]";
     case RaoModel::kReference:
       return "reference table";
   }
+  return "";
+}
+
+// the hydrodynamic model of a sweep's physics and linear curves ("" unknown)
+std::string sweep_hydrodynamics(const std::vector<RaoCaseResult>& rs) {
+  for (const auto& r : rs)
+    if (!r.hydrodynamics.empty()) return r.hydrodynamics;
   return "";
 }
 
@@ -284,8 +292,9 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
           std::sort(rows.begin(), rows.end());
           const std::string name = "d" + std::to_string(blocks++);
           g.data(name, rows);
-          char label[160];
-          std::snprintf(label, sizeof label, "%s, Fn %.2f, %.0f°", model_legend(m), fn, hd);
+          char label[400];
+          std::snprintf(label, sizeof label, "%s, Fn %.2f, %.0f°",
+                        model_legend(m, sweep_hydrodynamics(rs)).c_str(), fn, hd);
           std::string style;
           switch (m) {
             case RaoModel::kPhysics:
@@ -387,6 +396,9 @@ void write_html_report(const std::filesystem::path& path, const std::vector<RaoC
     for (const auto& n : run["notes"])
       h << "<li>Note: " << html_escape(n.get<std::string>()) << "</li>\n";
   h << "</ul>\n";
+  if (const std::string hd = sweep_hydrodynamics(rs); !hd.empty())
+    h << "<p>Hydrodynamic model of the physics and the linear model: <b>" << html_escape(hd)
+      << "</b>; the closed form uses its own estimates.</p>\n";
   h << "<p>Models: physics (time-domain towing tank, points), the linear frequency-domain model, "
        "the closed form of Jensen, Mansour &amp; Olsen (2004) and any reference table (lines). "
        "Heave is per unit wave amplitude [m/m]; pitch and roll are per unit wave slope "
@@ -438,6 +450,8 @@ void write_html_report(const std::filesystem::path& path, const std::vector<RaoC
 
 std::string summary_table(const std::vector<RaoCaseResult>& rs) {
   std::ostringstream o;
+  if (const std::string hd = sweep_hydrodynamics(rs); !hd.empty())
+    o << "hydrodynamics: phys, lin: " << hd << "; cf: its own estimates\n";
   char b[256];
   std::snprintf(b, sizeof b, "%5s %5s %6s %6s %7s | %-21s | %-21s | %-14s\n", "Fn", "mu", "lam/L",
                 "w_e", "H/lam", "heave phys/lin/cf", "pitch/k phys/lin/cf", "roll/k phys/lin");

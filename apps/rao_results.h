@@ -38,6 +38,9 @@ struct RaoCaseResult {
   RaoCase c;
   ModelRao physics, linear, closed_form, reference;
   PhysicsDiagnostics diag;
+  /// The hydrodynamic model the physics and linear curves used ("constant estimates (hull
+  /// file)", "imported database: …", "strip theory: …"); "" when unknown (a merged CSV).
+  std::string hydrodynamics;
 };
 
 enum class RaoModel { kPhysics, kLinear, kClosedForm, kReference };

@@ -6,6 +6,10 @@
 // bulk of a step), so the ratio shows what the rest of the step (actuators, preconditioning,
 // Bullet) costs: ship120_200Hz ≈ 1 means the engine adds nothing. ship120_x10_200Hz_2threads
 // runs the vessels' force stages on a 2-thread pool (WorldOptions::pool).
+// EngineDatabase (issue 14): the hemisphere (R 5 m) in the same sea with its Hulme database
+// (state-space radiation memory, 30 states, + scattered excitation of the 32 components;
+// engine/hydro_forces.h) against the baseline of the same hemisphere without (constant
+// estimates): the ratio is the real-time factor with a database / without (goal ≥ 0.9).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -13,6 +17,7 @@
 
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
+#include "config/hydro/loader.h"
 #include "core/thread_pool.h"
 #include "engine/runner.h"
 #include "engine/scenario.h"
@@ -93,7 +98,35 @@ void EngineWorld_ships(benchmark::State& st) {
       benchmark::Counter(kDt * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// the hemisphere with (range 1) or without (0) its hydrodynamic database
+void EngineDatabase_hemisphere(benchmark::State& st) {
+  static const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  static const std::shared_ptr<const hydro::Database> db = [] {
+    auto d = config::load_hydrodynamics(hull);
+    return std::make_shared<const hydro::Database>(std::move(*d));
+  }();
+  engine::World w(sea32());
+  buoyancy::Pose p;
+  p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
+  w.add_vessel(hull, "hemi", p, {}, st.range(0) ? db : nullptr);
+  w.step(200);
+  for (auto _ : st) w.step();
+  st.SetItemsProcessed(st.iterations());
+  st.counters["rtf"] =
+      benchmark::Counter(kDt * double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 const bool registered = [] {
+  benchmark::RegisterBenchmark("EngineDatabase/baseline_hemisphere_constant_estimates",
+                               EngineDatabase_hemisphere)
+      ->Arg(0)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("EngineDatabase/hemisphere_hulme_database",
+                               EngineDatabase_hemisphere)
+      ->Arg(1)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("EngineWorld/baseline_panel_forces",
                                EngineWorld_baseline_panel_forces)
       ->Unit(benchmark::kMicrosecond)

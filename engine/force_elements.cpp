@@ -25,13 +25,23 @@ void PanelDragElement::add_wrench(const ForceInput& in, VesselData& v, ElementSt
       in.vessel->panels, v.panel_state, in.field->options().density_kg_m3, in.pose, in.twist);
   v.last.hydro.pressure_drag = buoyancy::to_world(in.pose.R_WB, d.pressure_drag);
   v.last.hydro.friction = buoyancy::to_world(in.pose.R_WB, d.friction);
-  acc += d.pressure_drag;
+  if (pressure_drag_)
+    acc += d.pressure_drag;
+  else
+    v.last.hydro.pressure_drag = buoyancy::Wrench{};
   acc += d.friction;
 }
 
 void HullDampingElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
                                     BodyWrench& acc) const {
-  const BodyWrench w = buoyancy::hull_damping_wrench(*in.vessel->hull, in.v_B, in.w_B);
+  BodyWrench w = buoyancy::hull_damping_wrench(*in.vessel->hull, in.v_B, in.w_B);
+  if (!linear_) {  // take the linear part −B1 ν back out: τ = −B2 ⊙ |ν| ν
+    Eigen::Matrix<double, 6, 1> nu;
+    nu << in.v_B, in.w_B;
+    const Eigen::Matrix<double, 6, 1> lin = in.vessel->hull->linear_damping * nu;
+    w.force_B += lin.head<3>();
+    w.torque_B += lin.tail<3>();
+  }
   v.last.hydro.hull_damping = buoyancy::to_world(in.pose.R_WB, w);
   acc += w;
 }

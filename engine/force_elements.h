@@ -18,17 +18,29 @@ class PressureElement final : public ForceElement {
 /// Per-panel pressure drag and ITTC-57 skin friction (buoyancy::integrate_drag).
 class PanelDragElement final : public ForceElement {
  public:
+  /// pressure_drag false: skin friction only (a hull with a hydrodynamic database, whose
+  /// radiation damping the per-panel pressure drag stood in for; WorldOptions).
+  explicit PanelDragElement(bool pressure_drag = true) : pressure_drag_(pressure_drag) {}
   const char* name() const override { return "panel_drag"; }
   void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
                   BodyWrench& acc) const override;
+
+ private:
+  bool pressure_drag_;
 };
 
-/// The hull's 6×6 linear + quadratic damping (buoyancy::hull_damping_wrench).
+/// The hull's 6×6 linear + quadratic damping (buoyancy::hull_damping_wrench). linear false:
+/// the quadratic (viscous) part only, −B2 ⊙ |ν| ν — a hull with a hydrodynamic database, whose
+/// radiation replaces the constant linear estimate B1.
 class HullDampingElement final : public ForceElement {
  public:
+  explicit HullDampingElement(bool linear = true) : linear_(linear) {}
   const char* name() const override { return "hull_damping"; }
   void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
                   BodyWrench& acc) const override;
+
+ private:
+  bool linear_;
 };
 
 /// Propellers (engine/propeller.h) from the vessel's actuator state.

@@ -19,6 +19,7 @@
 #include "engine/recorder.h"
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
+#include "hydro/database_loader.h"
 
 namespace seaway::engine {
 
@@ -26,7 +27,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = 180.0 / M_PI;
-
 
 // per-vessel run state
 struct Drive {
@@ -168,7 +168,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     const buoyancy::Pose p = initial_pose(v, rho, g);
     buoyancy::Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(v.speed_m_s, 0, 0);
-    const int vi = world.add_vessel(*v.hull, v.name, p, tw);
+    const int vi = world.add_vessel(*v.hull, v.name, p, tw, hydro::load_database(*v.hull));
     if (v.restraint.enabled) {
       // a carriage at the initial pose and speed along the initial heading, pulling with the
       // calm-water resistance at that speed (engine/restraint.h)

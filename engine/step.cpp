@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "engine/force_elements.h"
+#include "engine/hydro_forces.h"
 
 namespace seaway::engine {
 
@@ -52,19 +53,33 @@ StepProfile& StepProfile::operator+=(const StepProfile& o) {
 
 VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions& opts,
                      std::vector<std::unique_ptr<const ForceElement>> extra)
+    : VesselDef(h, std::move(n), opts, nullptr, 0.0, std::move(extra)) {}
+
+VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions& opts,
+                     std::shared_ptr<const hydro::Database> db, double speed_m_s,
+                     std::vector<std::unique_ptr<const ForceElement>> extra)
     : name(std::move(n)), hull(&h), panels(h) {
+  database = std::move(db);
   auto add = [&](std::unique_ptr<const ForceElement> e) {
     elements.push_back(std::move(e));
     return int(elements.size()) - 1;
   };
+  const bool with_db = database != nullptr;
   pressure = add(std::make_unique<PressureElement>());
-  if (opts.panels.panel_drag) panel_drag = add(std::make_unique<PanelDragElement>());
-  if (opts.panels.hull_damping) hull_damping = add(std::make_unique<HullDampingElement>());
+  if (opts.panels.panel_drag)
+    panel_drag = add(std::make_unique<PanelDragElement>(!with_db || opts.database_pressure_drag));
+  if (opts.panels.hull_damping) hull_damping = add(std::make_unique<HullDampingElement>(!with_db));
   if (!h.propellers.empty()) add(std::make_unique<PropellerElement>());
   if (!h.rudders.empty()) add(std::make_unique<RudderElement>());
   add(std::make_unique<ExternalElement>());
   if (opts.added_mass_coriolis) add(std::make_unique<AddedMassCoriolisElement>());
   add(std::make_unique<GravityElement>(opts.gravity_m_s2));
+  if (with_db) {
+    radiation = add(std::make_unique<RadiationElement>(database, speed_m_s, opts.substep_s,
+                                                       opts.radiation_convolution));
+    if (has_scattered_excitation(*database))
+      diffraction = add(std::make_unique<DiffractionElement>(database, speed_m_s));
+  }
   for (auto& e : extra) add(std::move(e));
   mass = h.mass_matrix();
   added_mass = h.added_mass;

@@ -29,6 +29,7 @@
 #include "buoyancy/panel_forces.h"
 #include "engine/actuators.h"
 #include "engine/force_element.h"
+#include "hydro/database.h"
 #include "ocean/wave_field.h"
 
 namespace seaway {
@@ -48,6 +49,12 @@ struct WorldOptions {
   /// Vessels' stages 1–4 in parallel on this pool (nullptr: serial on the calling thread).
   /// Do not pass a pool whose worker runs the step.
   ThreadPool* pool = nullptr;
+  /// Hulls with a hydrodynamic database (VesselDef's database argument): keep the per-panel
+  /// pressure drag (off by default: radiation damping replaces it; skin friction stays).
+  bool database_pressure_drag = false;
+  /// Hulls with a database: the radiation memory by direct convolution (the reference)
+  /// instead of the state-space realisation.
+  bool radiation_convolution = false;
 };
 
 /// Everything the recorder and the apps read of a vessel after a step.
@@ -88,6 +95,15 @@ struct VesselDef {
   /// constant A, then each element's contribute_added_mass in order) and the preconditioner.
   VesselDef(const buoyancy::Hull& hull, std::string name, const WorldOptions& opts,
             std::vector<std::unique_ptr<const ForceElement>> extra = {});
+  /// With a hydrodynamic database (nullptr: as above): the radiation and (when the database
+  /// has scattered excitation) diffraction elements follow the standard ones
+  /// (engine/hydro_forces.h), at the forward speed speed_m_s; A(∞) replaces the hull's
+  /// constant added mass, the hull's constant linear damping is dropped (its quadratic part
+  /// stays) and the per-panel pressure drag only with opts.database_pressure_drag.
+  VesselDef(const buoyancy::Hull& hull, std::string name, const WorldOptions& opts,
+            std::shared_ptr<const hydro::Database> database, double speed_m_s,
+            std::vector<std::unique_ptr<const ForceElement>> extra = {});
+  std::shared_ptr<const hydro::Database> database;  ///< nullptr: constant estimates
   std::string name;
   const buoyancy::Hull* hull = nullptr;  ///< must outlive the model
   buoyancy::PanelModel panels;
@@ -96,7 +112,7 @@ struct VesselDef {
   Matrix6d added_mass = Matrix6d::Zero();    ///< A used by the preconditioner and C_A
   Matrix6d precondition = Matrix6d::Zero();  ///< M (M + A)⁻¹, body axes
   /// Index of the standard element in `elements` (−1: absent).
-  int pressure = -1, panel_drag = -1, hull_damping = -1;
+  int pressure = -1, panel_drag = -1, hull_damping = -1, radiation = -1, diffraction = -1;
 };
 
 struct Model {

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "engine/harmonic_fit.h"
 #include "engine/world.h"
+#include "hydro/database_loader.h"
 #include "ocean/dispersion.h"
 
 namespace seaway::engine {
@@ -57,7 +58,7 @@ TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
   p0.R_WB = R0;
   buoyancy::Twist t0;
   t0.v_WB = Eigen::Vector3d(c.speed_m_s, 0, 0);
-  const int v = world.add_vessel(hull, hull.name, p0, t0);
+  const int v = world.add_vessel(hull, hull.name, p0, t0, hydro::load_database(hull));
   const Restraint rs = towing_restraint(hull, we, o);
   const double U = c.speed_m_s;
   // the carriage also pulls with the calm-water resistance at U (feed-forward), so the soft

@@ -28,6 +28,17 @@ int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
   return static_cast<int>(m.vessels.size() - 1);
 }
 
+int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
+                      const buoyancy::Pose& pose, const buoyancy::Twist& twist,
+                      std::shared_ptr<const hydro::Database> database) {
+  Model& m = impl_->model;
+  const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
+  m.vessels.push_back(
+      std::make_shared<const VesselDef>(hull, name, m.options, std::move(database), U));
+  impl_->data.add_vessel(m, m.vessels.size() - 1, pose, twist);
+  return static_cast<int>(m.vessels.size() - 1);
+}
+
 std::size_t World::vessel_count() const { return impl_->model.vessels.size(); }
 const std::string& World::vessel_name(int i) const { return impl_->model.vessels.at(i)->name; }
 const buoyancy::Hull& World::hull(int i) const { return *impl_->model.vessels.at(i)->hull; }

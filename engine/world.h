@@ -52,6 +52,10 @@ class World {
   /// the world.
   int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
                  const buoyancy::Twist& twist = {});
+  /// With the hull's hydrodynamic database (nullptr: as above): radiation and diffraction
+  /// force elements (engine/hydro_forces.h) at the forward speed of twist along the body x.
+  int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
+                 const buoyancy::Twist& twist, std::shared_ptr<const hydro::Database> database);
   std::size_t vessel_count() const;
   const std::string& vessel_name(int i) const;
   const buoyancy::Hull& hull(int i) const;

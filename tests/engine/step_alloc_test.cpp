@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "config/hydro/loader.h"
 #include "core/thread_pool.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
@@ -93,6 +94,37 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
   auto* q = new int(3);
   EXPECT_EQ(g_allocations.load() - before, 1);
   delete q;
+}
+
+// A hull with a hydrodynamic database: the state-space radiation memory and the scattered
+// excitation of 32 components (engine/hydro_forces.h) allocate nothing per step either.
+TEST(StepAlloc, DatabaseElementsAllocateNothing) {
+  ocean::SeaStateSpec s;
+  s.type = ocean::SeaType::kJonswap;
+  s.hs_m = 1;
+  s.tp_s = 7;
+  s.components = 32;
+  s.seed = 3;
+  auto field = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
+  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  auto db = config::load_hydrodynamics(hull);
+  ASSERT_TRUE(db.has_value());
+  auto shared = std::make_shared<const hydro::Database>(std::move(*db));
+  for (bool convolution : {false, true}) {
+    WorldOptions o;
+    o.radiation_convolution = convolution;
+    World w(field, o);
+    buoyancy::Pose p;
+    p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
+    w.add_vessel(hull, "hemi", p, {}, shared);
+    ASSERT_GE(w.model().vessels[0]->radiation, 0);
+    ASSERT_GE(w.model().vessels[0]->diffraction, 0);
+    w.step();
+    const long before = g_allocations.load();
+    w.step(40);
+    (void)w.state(0);
+    EXPECT_EQ(g_allocations.load() - before, 0) << "convolution " << convolution;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+// ctest-labels: physics slow
+// The bundled hemisphere (R = 5 m) with its Hulme (1982) database in the numerical towing tank
+// (engine/towing_tank.h, U = 0, H/λ = 1/200): the heave RAO of the time-domain model (nonlinear
+// Froude–Krylov and hydrostatic panels + Cummins radiation memory + scattered excitation)
+// against Hulme's published linear one-degree-of-freedom RAO
+//   |ξ₃/a| = |X₃| / |C₃₃ − ω²(m + A₃₃) + iωB₃₃|,  |X₃| = √(2ρg³B₃₃/ω³) (Haskind, deep water),
+// C₃₃ = ρgπa², m = ρ(2/3)πa³, A₃₃ and B₃₃ from assets/reference/hulme1982_hemisphere_heave_
+// coefficients.csv, within 3% over Ka 0.1–3 (K = ω²/g) as issue 14 asks. The database reaches
+// the engine through the loader hook (hydro/database_loader.h), installed here as apps/main.cpp
+// does. Skin friction stays on (the tank's default): its heave damping is far below B33.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "buoyancy/hull.h"
+#include "config/hydro/hulme.h"
+#include "config/hydro/loader.h"
+#include "engine/towing_tank.h"
+#include "hydro/database_loader.h"
+
+namespace seaway::engine {
+namespace {
+
+TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
+  hydro::set_database_loader([](const buoyancy::Hull& h) -> std::shared_ptr<const hydro::Database> {
+    auto db = config::load_hydrodynamics(h);
+    return db ? std::make_shared<const hydro::Database>(std::move(*db)) : nullptr;
+  });
+  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const double a = 5.0, rho = 1025.0, g = 9.81;
+  const double m0 = rho * 2.0 / 3.0 * M_PI * a * a * a, C = rho * g * M_PI * a * a;
+  const auto table = config::read_hulme_table(std::string(SEAWAY_REFERENCE_DIR) +
+                                              "/hulme1982_hemisphere_heave_coefficients.csv");
+  int checked = 0;
+  for (const auto& r : table) {
+    // Ka = ka here (K = ω²/g, a the radius); a spread of the table's rows in 0.1–3
+    if (!(r.ka == 0.1 || r.ka == 0.3 || r.ka == 0.6 || r.ka == 1.0 || r.ka == 1.4 || r.ka == 2.0 ||
+          r.ka == 3.0))
+      continue;
+    const double w = std::sqrt(r.ka * g / a);
+    const double A = m0 * r.a_nd, B = m0 * w * r.b_nd;
+    const double X = std::sqrt(2 * rho * g * g * g * B / (w * w * w));
+    const double expect = X / std::abs(std::complex<double>(C - w * w * (m0 + A), w * B));
+    TowingCase c;
+    c.omega_rad_s = w;
+    c.steepness = 0.005;
+    const TowingResult res = run_towing_case(hull, c);
+    EXPECT_TRUE(res.converged) << "ka " << r.ka;
+    EXPECT_NEAR(res.amp[0], expect, 0.03 * expect) << "ka " << r.ka;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);
+  hydro::set_database_loader({});
+}
+
+}  // namespace
+}  // namespace seaway::engine
