@@ -226,14 +226,17 @@ namespace {
 
 // legends in words, with the hydrodynamic model each curve used
 std::string model_legend(RaoModel m, const std::string& hydro) {
-  const std::string h = hydro.empty() ? std::string() : " [" + hydro + "]";
+  // the model's kind only ("imported database", "constant estimates (hull file)"); the full
+  // label is in the report and the table
+  const std::string kind = hydro.substr(0, hydro.find(':'));
+  const std::string h = hydro.empty() ? std::string() : " [" + kind + "]";
   switch (m) {
     case RaoModel::kPhysics:
       return "physics (towing tank)" + h;
     case RaoModel::kLinear:
       return "linear model" + h;
     case RaoModel::kClosedForm:
-      return "closed form (Jensen et al. 2004) [its own estimates]";
+      return "closed form (Jensen et al. 2004) [own estimates]";
     case RaoModel::kReference:
       return "reference table";
   }

@@ -3,10 +3,10 @@
 // behaviour or a leak. An accepted PDU must re-encode to a datagram that decodes again, and
 // dead reckoning any accepted state (NaN and huge floats included) must not crash.
 // Build and run (docs/interop.md, "Fuzzing"):
-//   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+//   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 //         -DSEAWAY_BUILD_FUZZ=ON -DSEAWAY_BUILD_TESTS=OFF -DSEAWAY_BUILD_BENCH=OFF
 //   cmake --build build/fuzz --target seaway_dis_pdu_fuzz
-//   build/fuzz/fuzz/seaway_dis_pdu_fuzz -max_total_time=600 -max_len=1500 \
+//   build/fuzz/fuzz/seaway_dis_pdu_fuzz -max_total_time=600 -max_len=1500
 //         fuzz/corpus/dis_pdu-work fuzz/corpus/dis_pdu
 #include <cstddef>
 #include <cstdint>

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "buoyancy/hull.h"
 #include "config/hydro/hulme.h"
@@ -46,6 +47,8 @@ TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
     c.omega_rad_s = w;
     c.steepness = 0.005;
     const TowingResult res = run_towing_case(hull, c);
+    std::printf("ka %.2f: tank %.4f m/m, Hulme %.4f m/m (%+.2f%%)\n", r.ka, res.amp[0], expect,
+                100.0 * (res.amp[0] / expect - 1.0));
     EXPECT_TRUE(res.converged) << "ka " << r.ka;
     EXPECT_NEAR(res.amp[0], expect, 0.03 * expect) << "ka " << r.ka;
     ++checked;
