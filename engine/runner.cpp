@@ -151,6 +151,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   WorldOptions wo;
   wo.substep_s = s.time_step_s;
   wo.added_mass_coriolis = s.added_mass_coriolis;
+  wo.database_pressure_drag = s.database_pressure_drag;
   std::optional<ThreadPool> pool;
   if (opts.threads > 1 && s.vessels.size() > 1) {
     pool.emplace(opts.threads);

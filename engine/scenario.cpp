@@ -448,6 +448,7 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
       w.fail("time_step_s", "must lie in [0.0001, 0.05] s");
     s.seed = w.unsigned_integer("seed", 1);
     s.added_mass_coriolis = w.boolean("added_mass_coriolis", false);
+    s.database_pressure_drag = w.boolean("database_pressure_drag", false);
     if (w.has("transient_s")) {
       s.transient_s = w.number("transient_s");
       if (!(s.transient_s >= 0.0 && s.transient_s < s.duration_s))
