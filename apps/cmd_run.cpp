@@ -18,6 +18,7 @@
 #include "apps/progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/plausibility.h"
 #include "engine/runner.h"
 #include "engine/scenario.h"
 
@@ -25,6 +26,7 @@ namespace seaway::apps {
 
 namespace {
 
+// On a terminal: a bar redrawn in place, with the real-time factor and the time left
 void progress_bar(double t, double duration, double wall) {
   const int width = 30;
   const double f = duration > 0 ? std::min(1.0, t / duration) : 1.0;
@@ -32,10 +34,25 @@ void progress_bar(double t, double duration, double wall) {
   char bar[width + 1];
   for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
   bar[width] = 0;
-  std::fprintf(stderr, "\r[%s] %7.1f / %.1f s  %6.1fx real time ", bar, t, duration,
-               wall > 0 ? t / wall : 0.0);
+  const double left = f > 0 ? wall * (1.0 - f) / f : 0.0;
+  std::fprintf(stderr, "\r[%s] %7.1f / %.1f s  %6.1fx real time, ~%.0f s left ", bar, t, duration,
+               wall > 0 ? t / wall : 0.0, left);
   std::fflush(stderr);
 }
+
+// Not a terminal (CI logs): one line at each tenth of the simulated duration
+struct ProgressLines {
+  int last_tenth = 0;
+  void operator()(double t, double duration, double wall) {
+    const double f = duration > 0 ? std::min(1.0, t / duration) : 1.0;
+    const int tenth = static_cast<int>(std::floor(f * 10.0 + 1e-9));
+    if (tenth <= last_tenth) return;
+    last_tenth = tenth;
+    std::fprintf(stderr, "run: %3d%% (%.1f / %.1f s simulated), %.1f s elapsed, ~%.0f s left\n",
+                 10 * tenth, t, duration, wall, f > 0 ? wall * (1.0 - f) / f : 0.0);
+    std::fflush(stderr);
+  }
+};
 
 // Mean wall time per step of each stage (engine/step.h), on stderr when --json is given
 void print_profile(const engine::RunResult& r, bool json) {
@@ -100,7 +117,8 @@ int cmd_run(const std::vector<std::string>& args) {
               "recording and summary.json into DIR (created if missing). SCENARIO is a file or\n"
               "a bundled name (assets/scenarios/*.json or assets/scenarios/regress/*.json, e.g.\n"
               "ship120_turning_circle). Prints the metrics and the `expect` checks; a\n"
-              "progress bar when stderr is a terminal. Exit 1 when an `expect` check fails (not\n"
+              "progress bar when stderr is a terminal, else a line per tenth (--quiet: none). Exit "
+              "1 when an `expect` check fails (not\n"
               "with --duration); SIGINT/SIGTERM keep the recording, mark the summary\n"
               "\"interrupted\" and exit 130/143; --recover DIR names a killed run's rows.\n"
               "Format: docs/engine.md.");
@@ -112,7 +130,8 @@ int cmd_run(const std::vector<std::string>& args) {
       .option("recover", "DIR",
               "only look in DIR for partial recordings of killed runs and name them")
       .flag("json", "print the summary JSON on stdout")
-      .flag("no-progress", "no progress bar even on a terminal");
+      .flag("quiet", "no progress (neither the bar on a terminal nor the lines otherwise)")
+      .flag("no-progress", "the same as --quiet");
   declare_net_flags(a);  // --dis, --nmea, ... (docs/interop.md)
   if (!a.parse(args)) return 0;
   if (a.given("recover")) {
@@ -134,6 +153,8 @@ int cmd_run(const std::vector<std::string>& args) {
   const engine::Scenario s = engine::load_scenario(a.positionals()[0]);
   for (const auto& v : s.vessels)
     for (const auto& w : v.hull->warnings) std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
+  for (const auto& w : engine::time_step_warnings(s))
+    std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
   if (!s.traffic.empty())
     std::fprintf(stderr,
                  "seaway: note: %s: %zu RAO-driven vessel(s) (model \"rao\") are traffic for "
@@ -169,8 +190,12 @@ int cmd_run(const std::vector<std::string>& args) {
     if (net) net->step(w);
     return interrupt_signal() == 0;
   };
-  const bool tty = ::isatty(STDERR_FILENO) && !a.flag_set("no-progress");
-  if (tty) ro.progress = progress_bar;
+  const bool quiet = a.flag_set("quiet") || a.flag_set("no-progress");
+  const bool tty = ::isatty(STDERR_FILENO) && !quiet;
+  if (tty)
+    ro.progress = progress_bar;
+  else if (!quiet)
+    ro.progress = ProgressLines{};
   const engine::RunResult r = engine::run_scenario(s, ro);
   if (tty) std::fprintf(stderr, "\n");
   const int sig = interrupt_signal();

@@ -126,6 +126,9 @@ void Data::add_vessel(const Model& m, std::size_t i, const buoyancy::Pose& pose,
   const VesselDef& vm = *m.vessels[i];
   auto v = std::make_unique<VesselData>(vm);
   v->panel_state.bind(*m.field);
+  v->reference_speed_m_s = twist.v_WB.norm();
+  v->bounds =
+      plausibility_bounds(*m.field, *vm.hull, v->reference_speed_m_s, m.options.gravity_m_s2);
   for (std::size_t k = 0; k < vm.elements.size(); ++k)
     vm.elements[k]->rebind(*m.field, v->element_state[k].get());
   Bullet::Body b;
@@ -162,6 +165,8 @@ void Data::bind_wave_field(const Model& m) {
     VesselData& v = *vessels_[i];
     v.panel_state.bind(*m.field);
     const VesselDef& vm = *m.vessels[i];
+    v.bounds =
+        plausibility_bounds(*m.field, *vm.hull, v.reference_speed_m_s, m.options.gravity_m_s2);
     for (std::size_t k = 0; k < vm.elements.size(); ++k)
       vm.elements[k]->rebind(*m.field, v.element_state[k].get());
   }
@@ -186,6 +191,10 @@ buoyancy::Twist Data::twist(std::size_t i) const {
 void Data::set_pose(std::size_t i, const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
   VesselData& vs = *vessels_.at(i);
   vs.v0 = twist.v_WB;
+  if (twist.v_WB.norm() > vs.reference_speed_m_s) {  // the speed bound's 2 U₀ term grows
+    vs.bounds.max_speed_m_s += 2.0 * (twist.v_WB.norm() - vs.reference_speed_m_s);
+    vs.reference_speed_m_s = twist.v_WB.norm();
+  }
   vs.applied_impulse.setZero();
   vs.max_penetration = 0.0;
   vs.contact_substeps = 0;
@@ -336,6 +345,23 @@ void check_state(const Model& m, Data& d) {
                     in.pose.p_WB.z(), in.twist.v_WB.x(), in.twist.v_WB.y(), in.twist.v_WB.z(),
                     F.x(), F.y(), F.z(), M.x(), M.y(), M.z());
       throw NonFiniteState(msg);
+    }
+    // a finite blow-up: G far above the water or moving faster than the sea and hull allow
+    const double height = in.pose.p_WB.z(), speed = in.twist.v_WB.norm();
+    if (height > v.bounds.max_height_m || speed > v.bounds.max_speed_m_s) {
+      char msg[640];
+      std::snprintf(msg, sizeof msg,
+                    "implausible state at t = %.4f s, vessel '%s': %s (bound %.4g %s; "
+                    "docs/engine.md, \"Plausibility guard\"): position (%g, %g, %g), "
+                    "velocity (%g, %g, %g), last force (%g, %g, %g) N, moment (%g, %g, %g) N m",
+                    in.t, m.vessels[i]->name.c_str(),
+                    height > v.bounds.max_height_m ? "G is too high above the still water"
+                                                   : "G moves too fast",
+                    height > v.bounds.max_height_m ? v.bounds.max_height_m : v.bounds.max_speed_m_s,
+                    height > v.bounds.max_height_m ? "m" : "m/s", in.pose.p_WB.x(),
+                    in.pose.p_WB.y(), in.pose.p_WB.z(), in.twist.v_WB.x(), in.twist.v_WB.y(),
+                    in.twist.v_WB.z(), F.x(), F.y(), F.z(), M.x(), M.y(), M.z());
+      throw ImplausibleState(msg);
     }
     v.last.pose = in.pose;
     v.last.twist = in.twist;

@@ -11,7 +11,8 @@
 //                       each adding its wrench about G in body axes to the accumulator
 //     4. added_mass     F_applied = M (M + A)⁻¹ F (body axes), rotated to the world once
 //     5. bullet         one Bullet substep (contacts, integration), contact scan
-//     6. check_state    non-finite wrench or state → NonFiniteState; element states advance
+//     6. check_state    non-finite wrench or state → NonFiniteState, a state beyond the
+//                       plausibility bounds → ImplausibleState; element states advance
 //   Stages 1–4 are per vessel and run in parallel over vessels when the options give a
 //   thread pool (each vessel's stages run on one thread; nothing is summed across vessels),
 //   so the result is bit-identical with 1 or N threads. The step allocates nothing.
@@ -29,6 +30,7 @@
 #include "buoyancy/panel_forces.h"
 #include "engine/actuators.h"
 #include "engine/force_element.h"
+#include "engine/plausibility.h"
 #include "hydro/database.h"
 #include "ocean/wave_field.h"
 
@@ -134,6 +136,13 @@ class NonFiniteState : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A finite state beyond the vessel's PlausibilityBounds (engine/plausibility.h): a numerical
+/// blow-up, stopped like a non-finite one (and caught as one).
+class ImplausibleState : public NonFiniteState {
+ public:
+  using NonFiniteState::NonFiniteState;
+};
+
 /// One vessel's changing state and scratch.
 struct VesselData {
   explicit VesselData(const VesselDef& m);
@@ -155,6 +164,10 @@ struct VesselData {
   long long contact_substeps = 0;
   long long last_contact_step = -1;
   StepProfile profile;  ///< this vessel's stages 1–4 of the last step
+  /// check_state's bounds, from the wave field and the largest speed given at add_vessel or
+  /// set_pose (recomputed by bind_wave_field)
+  PlausibilityBounds bounds;
+  double reference_speed_m_s = 0.0;
 };
 
 /// The changing half: time, vessels' data, the Bullet world (private).
@@ -211,7 +224,8 @@ void apply_force_elements(const Model& m, VesselData& v, std::size_t i);
 void precondition_added_mass(const Model& m, VesselData& v, std::size_t i);
 /// 5. The applied wrenches to the bodies, one Bullet substep, the contact scan.
 void bullet_substep(const Model& m, Data& d);
-/// 6. Non-finite check (throws NonFiniteState), element states advance, time moves on.
+/// 6. Non-finite check (throws NonFiniteState) and plausibility check (throws
+/// ImplausibleState), element states advance, time moves on.
 void check_state(const Model& m, Data& d);
 
 }  // namespace seaway::engine

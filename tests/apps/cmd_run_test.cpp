@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/support/run.h"
 #include "tests/support/scratch.h"
@@ -34,6 +35,58 @@ TEST(RunCli, BundledScenarioJsonSummaryAndFiles) {
   EXPECT_TRUE(j["vessels"][0]["metrics"].contains("rms_heave_m"));
   EXPECT_TRUE(fs::exists(d / "out" / "recording.csv"));
   EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
+  fs::remove_all(d);
+}
+
+// Not a terminal: one progress line per tenth of the duration, in order, ending at 100 %;
+// --quiet silences them (and the older --no-progress too).
+TEST(RunCli, ProgressLinesWhenNotATerminalAndQuietSilencesThem) {
+  const fs::path d = scratch("progress");
+  const auto r = run_seaway("run box_barge_waves --duration 30 --out " + (d / "o").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  int last = 0, lines = 0;
+  std::istringstream in(r.err);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("run: ", 0) != 0) continue;  // "run:  40% (12.0 / 30.0 s simulated), …"
+    const int pct = std::stoi(line.substr(5, 3));
+    EXPECT_GT(pct, last) << r.err;
+    EXPECT_EQ(pct % 10, 0) << line;
+    EXPECT_NE(line.find("s simulated)"), std::string::npos) << line;
+    last = pct;
+    ++lines;
+  }
+  EXPECT_EQ(last, 100) << r.err;
+  EXPECT_GE(lines, 1);
+  EXPECT_LE(lines, 10);
+  for (const char* flag : {" --quiet", " --no-progress"}) {
+    const auto q =
+        run_seaway("run box_barge_waves --duration 4 --out " + (d / "q").string() + flag);
+    ASSERT_EQ(q.code, 0) << q.err;
+    EXPECT_EQ(q.err.find("% ("), std::string::npos) << flag << ": " << q.err;
+  }
+  fs::remove_all(d);
+}
+
+// A finite blow-up ends the run with exit 1 and the implausible-state line, after the
+// warning that the step cannot resolve the hull's heave period (engine/plausibility.h).
+TEST(RunCli, ImplausibleStateExits1AfterTheTimeStepWarning) {
+  const fs::path d = scratch("ball");
+  const fs::path f = d / "ball.json";
+  std::ofstream(f) << R"({"world": {"duration_s": 60, "time_step_s": 0.05,
+      "sea": {"type": "jonswap", "hs_m": 14, "tp_s": 15, "components": 32, "seed": 7}},
+    "vessels": [{"name": "ball", "hull": {"definition": {"name": "ball",
+      "geometry": {"generator": "sphere", "radius_m": 0.01, "segments": 24, "rings": 12},
+      "water_density_kg_m3": 1025, "float_at_draft_m": 0.01, "kg_m": 0.01,
+      "gyradii_m": [0.006, 0.006, 0.006]}}}],
+    "outputs": {"interval_s": 1}})";
+  const auto r = run_seaway("run " + f.string() + " --quiet --out " + (d / "o").string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  const std::size_t warn = r.err.find("steps per heave period");
+  const std::size_t stop = r.err.find("run stopped: implausible state at t = ");
+  EXPECT_NE(warn, std::string::npos) << r.err;
+  EXPECT_NE(stop, std::string::npos) << r.err;
+  EXPECT_LT(warn, stop);
+  EXPECT_TRUE(fs::exists(d / "o" / "recording.csv"));
   fs::remove_all(d);
 }
 
@@ -73,7 +126,8 @@ TEST(RunCli, NonFiniteStateExits1AfterRecording) {
       "damping": {"linear": [0, 0, 1e13, 0, 0, 0]}}}}]})";
   const auto r = run_seaway("run " + f.string() + " --out " + (d / "o").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("run stopped: non-finite state at t = "), std::string::npos) << r.err;
+  // the plausibility guard (engine/plausibility.h) stops the divergence before it overflows
+  EXPECT_NE(r.err.find("run stopped: implausible state at t = "), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(d / "o" / "recording.csv"));
   fs::remove_all(d);
 }

@@ -114,7 +114,9 @@ TEST(Runner, NonFiniteStateStopsTheRunAfterFlushingTheRecording) {
   o.out_dir = d;
   const RunResult r = run_scenario(s, o);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("non-finite state at t = "), std::string::npos) << r.error;
+  // the plausibility guard (engine/plausibility.h) stops the divergence a few steps before it
+  // overflows to inf; both end the run the same way
+  EXPECT_NE(r.error.find("implausible state at t = "), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("vessel 'a'"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("last force"), std::string::npos) << r.error;
   EXPECT_LT(r.sim_time_s, 5.0);
@@ -124,7 +126,7 @@ TEST(Runner, NonFiniteStateStopsTheRunAfterFlushingTheRecording) {
   EXPECT_GE(r.rows, 1u);
   const auto summary = nlohmann::json::parse(slurp(d / "summary.json"));
   EXPECT_EQ(summary["ok"], false);
-  EXPECT_NE(summary["error"].get<std::string>().find("non-finite"), std::string::npos);
+  EXPECT_NE(summary["error"].get<std::string>().find("implausible state"), std::string::npos);
   fs::remove_all(d);
 }
 
