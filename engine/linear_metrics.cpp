@@ -14,16 +14,20 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& model,
-                                                const std::vector<ocean::WaveComponent>& waves,
-                                                double heading_rad, double x0, double y0) {
+namespace {
+
+// Model: buoyancy::LinearModel or hydro::LinearModel (response, encounter_frequency)
+template <class Model>
+std::vector<ResponseLine> response_lines(const Model& model,
+                                         const std::vector<ocean::WaveComponent>& waves,
+                                         double heading_rad, double x0, double y0) {
   std::vector<ResponseLine> out;
   out.reserve(waves.size());
   for (const auto& w : waves) {
     if (!(w.amplitude_m > 0.0)) continue;
     // encounter angle: μ = ψ − θ (compass heading minus the waves' direction of travel)
     const double mu = heading_rad - w.direction_rad;
-    const buoyancy::Vector6c X = model.response(w.omega_rad_s, mu);
+    const auto X = model.response(w.omega_rad_s, mu);
     // the wave at G moving at U along the heading: η = a cos(k d·(p0 + U t h) − ω t + φ)
     //   = a cos(ω_e t − θ), θ = k d·p0 + φ, ω_e = ω − k U cos μ; the response leads it by ε
     const double theta =
@@ -44,6 +48,20 @@ std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& mod
     return a.omega_e_rad_s < b.omega_e_rad_s;
   });
   return out;
+}
+
+}  // namespace
+
+std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& model,
+                                                const std::vector<ocean::WaveComponent>& waves,
+                                                double heading_rad, double x0, double y0) {
+  return response_lines(model, waves, heading_rad, x0, y0);
+}
+
+std::vector<ResponseLine> linear_response_lines(const hydro::LinearModel& model,
+                                                const std::vector<ocean::WaveComponent>& waves,
+                                                double heading_rad, double x0, double y0) {
+  return response_lines(model, waves, heading_rad, x0, y0);
 }
 
 std::vector<double> synthesise(const std::vector<ResponseLine>& lines, int d,

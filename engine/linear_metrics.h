@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "buoyancy/linear_model.h"
+#include "hydro/linear_model.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::engine {
@@ -51,6 +52,11 @@ struct ResponseLine {
 /// out) for a hull at compass heading heading_rad [rad] (μ_i = heading − θ_i: 180° head
 /// seas) moving at the model's speed, G at p0_W (east, north) [m] at t = 0; sorted by ω_e.
 std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& model,
+                                                const std::vector<ocean::WaveComponent>& waves,
+                                                double heading_rad, double x0_m, double y0_m);
+/// The same with the database model of hydro/linear_model.h (a hull with a hydrodynamic
+/// database: the response the time domain's radiation and diffraction elements should give).
+std::vector<ResponseLine> linear_response_lines(const hydro::LinearModel& model,
                                                 const std::vector<ocean::WaveComponent>& waves,
                                                 double heading_rad, double x0_m, double y0_m);
 

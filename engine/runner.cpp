@@ -20,6 +20,7 @@
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
 #include "hydro/database_loader.h"
+#include "hydro/linear_model.h"
 
 namespace seaway::engine {
 
@@ -70,7 +71,12 @@ void add_linear_metrics(const Scenario& s, const VesselSpec& v, const Drive& d,
   const Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
   lo.extra_stiffness = rs.stiffness;
   lo.extra_damping = rs.damping;
-  const buoyancy::LinearModel model(*v.hull, v.speed_m_s, lo);
+  // with a hydrodynamic database the same one the time domain uses (A(ω), B(ω), scattered
+  // excitation: hydro/linear_model.h); without one hydro::LinearModel is buoyancy's
+  hydro::LinearModelOptions ho;
+  ho.panel = lo;
+  const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
+  const hydro::LinearModel model(*v.hull, db.get(), v.speed_m_s, ho);
   const std::vector<ResponseLine> lines =
       linear_response_lines(model, field.components(), v.heading_rad, v.x_m, v.y_m);
   const double t_start = std::isnan(s.transient_s) ? 0.5 * d.t.back() : s.transient_s;
