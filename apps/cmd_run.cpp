@@ -18,6 +18,7 @@
 #include "apps/progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "engine/metrics.h"
 #include "engine/plausibility.h"
 #include "engine/runner.h"
 #include "engine/scenario.h"
@@ -130,10 +131,21 @@ int cmd_run(const std::vector<std::string>& args) {
       .option("recover", "DIR",
               "only look in DIR for partial recordings of killed runs and name them")
       .flag("json", "print the summary JSON on stdout")
+      .flag("list-metrics", "print every metric an `expect` may name (unit, vessels, meaning)")
       .flag("quiet", "no progress (neither the bar on a terminal nor the lines otherwise)")
       .flag("no-progress", "the same as --quiet");
   declare_net_flags(a);  // --dis, --nmea, ... (docs/interop.md)
   if (!a.parse(args)) return 0;
+  if (a.flag_set("list-metrics")) {
+    static const char* const scope[] = {
+        "every vessel", "any manoeuvre",           "turning circle",           "zig-zag",
+        "stopping",     "restrained, regular sea", "restrained, irregular sea"};
+    std::printf("%-26s %-5s %-26s %s\n", "metric", "unit", "vessels", "meaning");
+    for (const engine::MetricDef& m : engine::metric_table())
+      std::printf("%-26s %-5s %-26s %s\n", m.name, m.unit, scope[static_cast<int>(m.scope)],
+                  m.description);
+    return 0;
+  }
   if (a.given("recover")) {
     const std::string dir = a.str("recover");
     if (!std::filesystem::is_directory(dir))

@@ -16,6 +16,7 @@
 #include "engine/energy.h"
 #include "engine/linear_metrics.h"
 #include "engine/manoeuvres.h"
+#include "engine/metrics.h"
 #include "engine/recorder.h"
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
@@ -57,55 +58,6 @@ double sample_energy(Drive& d, const World& world, int i) {
   d.e_max = std::isnan(d.e_max) ? e : std::max(d.e_max, e);
   d.e_last = e;
   return e;
-}
-
-// The linear-model metrics of a restrained vessel (engine/linear_metrics.h): the model is
-// built now, from the hull, the vessel's speed and restraint and the sea's own components.
-void add_linear_metrics(const Scenario& s, const VesselSpec& v, const Drive& d,
-                        const ocean::WaveField& field, double g, std::vector<Metric>& out) {
-  if (d.t.empty()) return;
-  buoyancy::LinearModelOptions lo;
-  lo.density_kg_m3 = field.options().density_kg_m3;
-  lo.gravity_m_s2 = g;
-  lo.depth_m = field.options().depth_m;
-  const Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
-  lo.extra_stiffness = rs.stiffness;
-  lo.extra_damping = rs.damping;
-  // with a hydrodynamic database the same one the time domain uses (A(ω), B(ω), scattered
-  // excitation: hydro/linear_model.h); without one hydro::LinearModel is buoyancy's
-  hydro::LinearModelOptions ho;
-  ho.panel = lo;
-  const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
-  const hydro::LinearModel model(*v.hull, db.get(), v.speed_m_s, ho);
-  const std::vector<ResponseLine> lines =
-      linear_response_lines(model, field.components(), v.heading_rad, v.x_m, v.y_m);
-  const double t_start = std::isnan(s.transient_s) ? 0.5 * d.t.back() : s.transient_s;
-  const std::array<const std::vector<double>*, 3> traces = {&d.heave, &d.roll, &d.pitch};
-  if (s.sea_components == 1) {
-    for (int k = 0; k < 3; ++k) {
-      const double expected = lines.empty() ? kNaN : lines[0].amplitude[k];
-      const double we = lines.empty() ? kNaN : lines[0].omega_e_rad_s;
-      out.push_back({std::string(kResponseDofs[k]) + "_rao_ratio_linear",
-                     rao_ratio(d.t, *traces[k], we, t_start, expected)});
-    }
-    return;
-  }
-  const std::size_t i0 =
-      static_cast<std::size_t>(std::lower_bound(d.t.begin(), d.t.end(), t_start) - d.t.begin());
-  const std::vector<double> t(d.t.begin() + static_cast<std::ptrdiff_t>(i0), d.t.end());
-  for (int k = 0; k < 3; ++k) {
-    const std::vector<double> x(traces[k]->begin() + static_cast<std::ptrdiff_t>(i0),
-                                traces[k]->end());
-    double var = 0.0;
-    for (const auto& l : lines) var += l.energy[k];
-    const std::string n = kResponseDofs[k];
-    out.push_back({n + "_std_ratio_linear", std_ratio(x, var)});
-    std::vector<double> lin = synthesise(lines, k, t);
-    for (std::size_t i = 0; i < t.size(); ++i) lin[i] *= field.ramp(t[i]);
-    const std::array<double, 3> b = band_ratios(x, lin, s.time_step_s, lines);
-    for (int j = 0; j < 3; ++j)
-      out.push_back({n + "_band" + std::to_string(j + 1) + "_ratio_linear", b[j]});
-  }
 }
 
 }  // namespace
@@ -334,91 +286,37 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   }
   if (opts.progress && res.ok) opts.progress(world.time(), duration, res.wall_s);
 
-  // metrics
+  // metrics: one table (engine/metrics.h), the one the scenario reader validates against
   for (std::size_t i = 0; i < drives.size(); ++i) {
     const VesselSpec& v = s.vessels[i];
     const Drive& d = drives[i];
     VesselResult vr;
     vr.name = v.name;
     vr.length_m = v.hull->extent_m().x();
-    const double L = vr.length_m;
-    const VesselState st = world.state(static_cast<int>(i));
-    const double u = d.track.back().u_m_s;
-    const double mean_z = d.n ? d.z_sum / d.n : 0.0;
-    auto add = [&](const char* n, double x) { vr.metrics.push_back({n, x}); };
-    add("final_speed_m_s", u);
-    add("froude_number", u / std::sqrt(g * L));  // Fn = U/√(g L)
-    add("final_heading_deg", attitude_of(st.pose.R_WB).heading_rad * kDeg);
-    add("max_abs_roll_deg", d.max_roll * kDeg);
-    add("max_abs_pitch_deg", d.max_pitch * kDeg);
-    add("final_x_m", st.pose.p_WB.x());
-    add("final_y_m", st.pose.p_WB.y());
-    add("rms_heave_m", d.n ? std::sqrt(std::max(0.0, d.z_sq / d.n - mean_z * mean_z)) : 0.0);
-    add("mean_z_m", d.n ? mean_z : st.pose.p_WB.z());
-    add("final_z_m", st.pose.p_WB.z());
-    add("roll_period_s", zero_crossing_period(d.t, d.roll));
-    add("heave_period_s", zero_crossing_period(d.t, d.heave));
-    add("final_vz_m_s", st.twist.v_WB.z());
-    const ContactStats cs = world.contact_stats(static_cast<int>(i));
-    add("max_penetration_m", cs.max_penetration_m);
-    add("contact_impulse_N_s", cs.impulse_W.norm());
-    {
-      // |Σ_i J_c,i| / Σ_i |J_c,i| over all vessels: 0 when contacts conserve momentum
-      // (Newton's third law); NaN without contacts
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      double mag = 0.0;
-      long long contacts = 0;
-      for (std::size_t j = 0; j < drives.size(); ++j) {
-        const ContactStats cj = world.contact_stats(static_cast<int>(j));
-        sum += cj.impulse_W;
-        mag += cj.impulse_W.norm();
-        contacts += cj.contact_substeps;
-      }
-      add("contact_impulse_balance", contacts > 0 && mag > 0.0 ? sum.norm() / mag : kNaN);
-    }
-    const bool e_ok = d.energy && d.e0 > 0.0;
-    add("initial_energy_J", d.energy ? d.e0 : kNaN);
-    add("max_energy_ratio", e_ok ? d.e_max / d.e0 : kNaN);
-    add("final_energy_ratio", e_ok ? d.e_last / d.e0 : kNaN);
-    const auto& props = world.actuators(static_cast<int>(i)).propellers();
-    add("final_shaft_rpm", props.empty() ? 0.0 : props[0].rpm);
-    if (v.restraint.enabled && s.sea_components >= 1)
-      add_linear_metrics(s, v, d, *field, g, vr.metrics);
-    const Manoeuvre& m = v.manoeuvre;
-    switch (m.type) {
-      case ManoeuvreType::kTurningCircle: {
-        const TurningCircle tc = turning_circle(d.track, m.start_s);
-        add("approach_speed_m_s", d.approach_u);
-        add("advance_m", tc.reached_90 ? tc.advance_m : kNaN);
-        add("advance_L", tc.reached_90 ? tc.advance_m / L : kNaN);
-        add("transfer_m", tc.reached_90 ? tc.transfer_m : kNaN);
-        add("tactical_diameter_m", tc.reached_180 ? tc.tactical_diameter_m : kNaN);
-        add("tactical_diameter_L", tc.reached_180 ? tc.tactical_diameter_m / L : kNaN);
-        add("time_to_90_s", tc.reached_90 ? tc.time_to_90_s : kNaN);
-        add("time_to_180_s", tc.reached_180 ? tc.time_to_180_s : kNaN);
-        break;
-      }
-      case ManoeuvreType::kZigZag: {
-        const ZigZag z = zigzag(d.track, m.start_s, m.switch_rad, m.to_starboard);
-        add("approach_speed_m_s", d.approach_u);
-        add("first_overshoot_deg", z.first_overshoot_deg);
-        add("second_overshoot_deg", z.second_overshoot_deg);
-        add("initial_turning_L", z.initial_turning_m / L);
-        add("L_over_V_s", L / d.approach_u);
-        break;
-      }
-      case ManoeuvreType::kStopping: {
-        const Stopping sp = stopping(d.track, m.start_s);
-        add("approach_speed_m_s", d.approach_u);
-        add("track_reach_m", sp.stopped ? sp.track_reach_m : kNaN);
-        add("track_reach_L", sp.stopped ? sp.track_reach_m / L : kNaN);
-        add("head_reach_m", sp.stopped ? sp.head_reach_m : kNaN);
-        add("stop_time_s", sp.stopped ? sp.time_s : kNaN);
-        break;
-      }
-      case ManoeuvreType::kNone:
-        break;
-    }
+    MetricInput in;
+    in.scenario = &s;
+    in.vessel = &v;
+    in.index = static_cast<int>(i);
+    in.world = &world;
+    in.field = field.get();
+    in.g_m_s2 = g;
+    in.length_m = vr.length_m;
+    in.track = &d.track;
+    in.t = &d.t;
+    in.roll = &d.roll;
+    in.heave = &d.heave;
+    in.pitch = &d.pitch;
+    in.max_abs_roll_rad = d.max_roll;
+    in.max_abs_pitch_rad = d.max_pitch;
+    in.z_sum = d.z_sum;
+    in.z_sq = d.z_sq;
+    in.samples = d.n;
+    in.approach_speed_m_s = d.approach_u;
+    in.has_energy = d.energy.has_value();
+    in.e0_J = d.e0;
+    in.e_max_J = d.e_max;
+    in.e_last_J = d.e_last;
+    vr.metrics = compute_metrics(in);
     res.vessels.push_back(std::move(vr));
   }
   if (res.ok) {

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/linear_metrics.h"
+#include "engine/metrics.h"
 #include "engine/recorder.h"
 
 namespace seaway::engine {
@@ -356,74 +357,39 @@ std::string Expectation::tolerance_text() const {
 }
 
 std::vector<std::string> scenario_metric_names(const Manoeuvre& m) {
-  std::vector<std::string> names = {"final_speed_m_s",  "froude_number",     "final_heading_deg",
-                                    "max_abs_roll_deg", "max_abs_pitch_deg", "final_x_m",
-                                    "final_y_m",        "rms_heave_m",       "final_shaft_rpm",
-                                    "mean_z_m",         "final_z_m",         "roll_period_s",
-                                    "heave_period_s"};
-  // robustness metrics (docs/regress.md): sinking, contacts, calm-water energy
-  for (const char* n :
-       {"final_vz_m_s", "max_penetration_m", "contact_impulse_N_s", "contact_impulse_balance",
-        "initial_energy_J", "max_energy_ratio", "final_energy_ratio"})
-    names.emplace_back(n);
-  auto add = [&](std::initializer_list<const char*> l) {
-    for (const char* s : l) names.emplace_back(s);
-  };
-  switch (m.type) {
-    case ManoeuvreType::kTurningCircle:
-      add({"approach_speed_m_s", "advance_m", "advance_L", "transfer_m", "tactical_diameter_m",
-           "tactical_diameter_L", "time_to_90_s", "time_to_180_s"});
-      break;
-    case ManoeuvreType::kZigZag:
-      add({"approach_speed_m_s", "first_overshoot_deg", "second_overshoot_deg", "initial_turning_L",
-           "L_over_V_s"});
-      break;
-    case ManoeuvreType::kStopping:
-      add({"approach_speed_m_s", "track_reach_m", "track_reach_L", "head_reach_m", "stop_time_s"});
-      break;
-    case ManoeuvreType::kNone:
-      break;
-  }
+  // the metrics every vessel has and its manoeuvre's (engine/metrics.h)
+  VesselSpec v;
+  v.manoeuvre = m;
+  std::vector<std::string> names;
+  for (const MetricDef& d : metric_table())
+    if (d.scope != MetricScope::kRegularLinear && d.scope != MetricScope::kIrregularLinear &&
+        metric_applies(d, v, 0))
+      names.emplace_back(d.name);
   return names;
 }
 
 namespace {
 
-std::vector<std::string> rao_metric_names() {
-  std::vector<std::string> n;
-  for (const char* d : kResponseDofs) n.push_back(std::string(d) + "_rao_ratio_linear");
-  return n;
-}
-
-std::vector<std::string> irregular_metric_names() {
-  std::vector<std::string> n;
-  for (const char* d : kResponseDofs) {
-    n.push_back(std::string(d) + "_std_ratio_linear");
-    for (int b = 1; b <= 3; ++b)
-      n.push_back(std::string(d) + "_band" + std::to_string(b) + "_ratio_linear");
-  }
-  return n;
-}
-
-bool contains(const std::vector<std::string>& v, const std::string& s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
+const MetricDef* find_metric(const std::string& name) {
+  for (const MetricDef& d : metric_table())
+    if (name == d.name) return &d;
+  return nullptr;
 }
 
 }  // namespace
 
 std::vector<std::string> scenario_metric_names(const VesselSpec& v, int sea_components) {
-  std::vector<std::string> names = scenario_metric_names(v.manoeuvre);
-  if (v.restraint.enabled && sea_components == 1)
-    for (auto& n : rao_metric_names()) names.push_back(n);
-  if (v.restraint.enabled && sea_components >= 2)
-    for (auto& n : irregular_metric_names()) names.push_back(n);
+  std::vector<std::string> names;
+  for (const MetricDef& d : metric_table())
+    if (metric_applies(d, v, sea_components)) names.emplace_back(d.name);
   return names;
 }
 
 std::string linear_metric_requirement(const std::string& metric, const VesselSpec& v,
                                       int sea_components) {
-  const bool rao = contains(rao_metric_names(), metric),
-             irr = contains(irregular_metric_names(), metric);
+  const MetricDef* d = find_metric(metric);
+  const bool rao = d && d->scope == MetricScope::kRegularLinear,
+             irr = d && d->scope == MetricScope::kIrregularLinear;
   if (!rao && !irr) return "";
   if (!v.restraint.enabled)
     return metric +

@@ -90,6 +90,15 @@ TEST(RunCli, ImplausibleStateExits1AfterTheTimeStepWarning) {
   fs::remove_all(d);
 }
 
+// --list-metrics prints the metrics table (engine/metrics.h) without a scenario
+TEST(RunCli, ListMetricsPrintsTheTable) {
+  const auto r = run_seaway("run --list-metrics");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("metric ", 0), 0u) << r.out;
+  for (const char* n : {"final_speed_m_s", "tactical_diameter_L", "pitch_band3_ratio_linear"})
+    EXPECT_NE(r.out.find(std::string("\n") + n + " "), std::string::npos) << n;
+}
+
 TEST(RunCli, UsageErrorsExit2) {
   auto r = run_seaway("run");
   EXPECT_EQ(r.code, 2);
