@@ -12,6 +12,7 @@
 #include "apps/commands.h"
 #include "apps/gnuplot.h"
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
 #include "config/hydro/wamit.h"
@@ -86,7 +87,7 @@ int cmd_hydro(const std::vector<std::string>& args) {
   }
   if (!a.given("hull")) throw UsageError("hydro: --hull is required (e.g. --hull hemisphere)");
   if (!a.given("out")) throw UsageError("hydro: --out DIR is required");
-  const buoyancy::Hull hull = buoyancy::load_hull(a.str("hull"));
+  const buoyancy::Hull hull = config::load_hull(a.str("hull"));
   const std::optional<hydro::Database> odb = config::load_hydrodynamics(hull);
   if (!odb)
     throw Error(hull.source +

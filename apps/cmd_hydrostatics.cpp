@@ -8,6 +8,7 @@
 #include "apps/commands.h"
 #include "buoyancy/hull.h"
 #include "buoyancy/hydrostatics.h"
+#include "config/hull_json.h"
 #include "core/error.h"
 #include "ocean/constants.h"
 
@@ -42,7 +43,7 @@ int cmd_hydrostatics(const std::vector<std::string>& args) {
   if (!a.parse(args)) return 0;
   if (!a.given("hull")) throw UsageError("hydrostatics: --hull is required (e.g. --hull wigley3)");
   if (!a.positionals().empty()) throw UsageError("hydrostatics: unexpected argument");
-  const buoyancy::Hull hull = buoyancy::load_hull(a.str("hull"));
+  const buoyancy::Hull hull = config::load_hull(a.str("hull"));
   for (const auto& w : hull.warnings) std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
 
   double mass = hull.mass_kg;

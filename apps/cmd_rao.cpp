@@ -21,6 +21,7 @@
 #include "buoyancy/linear_model.h"
 #include "buoyancy/rao_closed_form.h"
 #include "buoyancy/rao_table.h"
+#include "config/hull_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/towing_tank.h"
@@ -248,7 +249,7 @@ int cmd_rao(const std::vector<std::string>& args) {
   std::optional<buoyancy::Hull> hull;
   if (!particulars) {
     const std::string name = a.given("hull") ? a.str("hull") : "wigley3";
-    hull = buoyancy::load_hull(name);
+    hull = config::load_hull(name);
     hull_name = hull->name;
     // main particulars of the floating hull for the closed form: L, B of the mesh, T the
     // equilibrium draft, C_B = ∇/(L B T)

@@ -21,6 +21,7 @@
 #include "apps/commands.h"
 #include "apps/progress.h"
 #include "buoyancy/hull.h"
+#include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/golden.h"
@@ -118,7 +119,7 @@ Outcome run_one(const std::string& file) {
   o.name = fs::path(file).stem().string();
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const engine::Scenario s = engine::load_scenario(file);
+    const engine::Scenario s = config::load_scenario(file);
     if (!s.name.empty()) o.name = s.name;
     if (s.expect.empty() && !s.golden)
       throw Error(file + ": no `expect` section: nothing to check");
@@ -161,7 +162,7 @@ Update update_one(const std::string& file) {
   u.file = file;
   u.name = fs::path(file).stem().string();
   try {
-    const engine::Scenario s = engine::load_scenario(file);
+    const engine::Scenario s = config::load_scenario(file);
     if (!s.name.empty()) u.name = s.name;
     if (!s.golden) {
       u.ok = u.skipped = true;

@@ -16,6 +16,7 @@
 #include "apps/commands.h"
 #include "apps/net_flags.h"
 #include "apps/progress.h"
+#include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/metrics.h"
@@ -162,7 +163,7 @@ int cmd_run(const std::vector<std::string>& args) {
     duration = a.number("duration");
     if (!(duration > 0.0)) throw UsageError("run: --duration: must be > 0");
   }
-  const engine::Scenario s = engine::load_scenario(a.positionals()[0]);
+  const engine::Scenario s = config::load_scenario(a.positionals()[0]);
   for (const auto& v : s.vessels)
     for (const auto& w : v.hull->warnings) std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
   for (const auto& w : engine::time_step_warnings(s))
@@ -221,7 +222,7 @@ int cmd_run(const std::vector<std::string>& args) {
     write_file_atomic(r.summary, j.dump(2) + "\n");
   }
   if (a.flag_set("json")) {
-    nlohmann::json j = engine::to_json(s, r);
+    nlohmann::json j = nlohmann::json::parse(engine::summary_json(s, r));
     if (net) j["net"] = net->summary_json();
     std::printf("%s\n", j.dump(2).c_str());
   } else {

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "buoyancy/encounter.h"
+#include "config/hull_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
 #include "ocean/constants.h"
@@ -146,7 +147,7 @@ void DriveSim::select_next(int direction) {
 }
 
 std::size_t DriveSim::spawn(const std::string& hull_name) {
-  auto hull = std::make_shared<const buoyancy::Hull>(buoyancy::load_hull(hull_name));
+  auto hull = std::make_shared<const buoyancy::Hull>(config::load_hull(hull_name));
   const engine::VesselState s = world_->state(int(selected_));
   const double psi = render::heading_of(s.pose.R_WB);
   const double r_new = plan_radius(*hull), r_sel = plan_radius(*sel().hull);

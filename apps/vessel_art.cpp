@@ -6,6 +6,7 @@
 
 #include "buoyancy/mesh_io.h"
 #include "buoyancy/rao_closed_form.h"
+#include "config/scenario_json.h"
 #include "config/sea_state_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
@@ -39,12 +40,11 @@ double length_scale(const buoyancy::Hull& h) {
 engine::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
                                    double heading_deg) {
   engine::Scenario s =
-      engine::load_scenario(name_or_path.empty() ? kDefaultScenario : name_or_path);
+      config::load_scenario(name_or_path.empty() ? kDefaultScenario : name_or_path);
   if (!sea_file.empty()) s.sea = config::load_sea_state_file(sea_file);
   if (std::isfinite(heading_deg)) s.vessels.front().heading_rad = ocean::deg_to_rad(heading_deg);
   return s;
 }
-
 
 HullPose hull_pose(const buoyancy::Hull& hull, const Eigen::Matrix3d& R_WB,
                    const Eigen::Vector3d& p_WB) {

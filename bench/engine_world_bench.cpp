@@ -17,6 +17,7 @@
 
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
+#include "config/hull_json.h"
 #include "config/hydro/loader.h"
 #include "core/thread_pool.h"
 #include "engine/runner.h"
@@ -46,7 +47,7 @@ std::shared_ptr<const ocean::WaveField> sea32() {
 }
 
 const buoyancy::Hull& ship() {
-  static const buoyancy::Hull h = buoyancy::load_hull("ship120");
+  static const buoyancy::Hull h = config::load_hull("ship120");
   return h;
 }
 
@@ -100,7 +101,7 @@ void EngineWorld_ships(benchmark::State& st) {
 
 // the hemisphere with (range 1) or without (0) its hydrodynamic database
 void EngineDatabase_hemisphere(benchmark::State& st) {
-  static const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  static const buoyancy::Hull hull = config::load_hull("hemisphere");
   static const std::shared_ptr<const hydro::Database> db = [] {
     auto d = config::load_hydrodynamics(hull);
     return std::make_shared<const hydro::Database>(std::move(*d));

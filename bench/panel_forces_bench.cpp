@@ -7,6 +7,7 @@
 
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
+#include "config/hull_json.h"
 #include "ocean/sea_state.h"
 
 namespace {
@@ -22,7 +23,7 @@ struct Setup {
   Pose pose;
   Twist twist;
   Setup() {
-    hull = load_hull("ship120");
+    hull = config::load_hull("ship120");
     ocean::SeaStateSpec s;
     s.type = ocean::SeaType::kJonswap;
     s.hs_m = 3.0;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "hydro/hull_sections.h"
 #include "hydro/section_solver.h"
 #include "hydro/strip_theory.h"
@@ -18,7 +19,7 @@ using namespace seaway;
 using namespace seaway::hydro;
 
 struct Setup {
-  buoyancy::Hull hull = buoyancy::load_hull("wigley3");
+  buoyancy::Hull hull = config::load_hull("wigley3");
   HullStations hs = cut_stations(hull, 40, 20, 9.81);
   StripTheoryOptions opts;
   Setup() {

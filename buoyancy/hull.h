@@ -8,7 +8,6 @@
 // same axes with its origin at the centre of gravity: r_B = r_H − cg_H.
 #include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,7 +97,7 @@ struct Hull {
   /// kind 1 (platform) and domain 3 (surface) (SISO-REF-010); empty when not given (the
   /// --dis-type flag then applies; docs/interop.md).
   std::vector<int> dis_entity_type;
-  std::vector<std::string> warnings;     ///< from mesh validation and loading
+  std::vector<std::string> warnings;  ///< from mesh validation and loading
 
   /// The mesh in the body frame (origin at G).
   TriMesh mesh_B() const;
@@ -107,15 +106,6 @@ struct Hull {
   /// Length, breadth and depth of the mesh bounding box [m].
   Eigen::Vector3d extent_m() const;
 };
-
-/// Reads a hull from a JSON object. where: the file for messages; base_dir resolves relative
-/// mesh paths. Errors: "<where>: <key>: <problem>", one line.
-Hull read_hull(const nlohmann::json& j, const std::string& where,
-               const std::filesystem::path& base_dir);
-
-/// Loads a hull by bundled name ("wigley3" → assets/hulls/wigley3.json) or by path (anything
-/// with a '/' or ending in .json).
-Hull load_hull(const std::string& name_or_path);
 
 /// Directory of the bundled assets: $SEAWAY_ASSETS when set, else the source tree's assets/
 /// (compile-time SEAWAY_ASSET_DIR).

@@ -1,5 +1,5 @@
-# config: JSON readers for user files (sea states now; hulls and scenarios later).
-# Kept out of ocean/ so that ocean links Eigen only.
-seaway_module(config DEPS seaway::ocean nlohmann_json::nlohmann_json)
+# config: the readers of user files (sea states, hulls, scenarios: JSON), above the physics
+# modules, which take plain structs (buoyancy::Hull, engine::Scenario, ocean::SeaStateSpec).
+seaway_module(config DEPS seaway::engine seaway::buoyancy seaway::ocean nlohmann_json::nlohmann_json)
 # config/hydro: hydrodynamic database files (WAMIT, Capytaine NetCDF, BEMIO HDF5)
 add_subdirectory(hydro)

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "buoyancy/hydrostatics.h"
 #include "buoyancy/linear_model.h"
-#include "config/sea_state_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
@@ -69,8 +69,11 @@ std::shared_ptr<const ocean::WaveField> scenario_wave_field(const Scenario& s) {
     o.density_kg_m3 = s.sea.density_kg_m3;
     return std::make_shared<ocean::WaveField>(std::vector<ocean::WaveComponent>{}, o);
   }
-  return std::make_shared<ocean::WaveField>(
-      config::build_wave_field(s.sea, s.file + ": world.sea"));
+  try {
+    return std::make_shared<ocean::WaveField>(ocean::build_wave_field(s.sea));
+  } catch (const Error& e) {
+    throw Error(s.file + ": world.sea: " + e.what());
+  }
 }
 
 double VesselResult::metric(const std::string& n) const {
@@ -331,7 +334,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   }
   if (!opts.out_dir.empty() && !s.outputs.summary.empty()) {
     res.summary = opts.out_dir / s.outputs.summary;
-    write_file_atomic(res.summary, to_json(s, res).dump(2) + "\n");
+    write_file_atomic(res.summary, summary_json(s, res) + "\n");
   }
   return res;
 }
@@ -352,6 +355,8 @@ double zero_crossing_period(const std::vector<double>& t, const std::vector<doub
   if (crossings < 3) return kNaN;
   return 2.0 * (last - first) / static_cast<double>(crossings - 1);
 }
+
+namespace {
 
 nlohmann::json to_json(const Scenario& s, const RunResult& r) {
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
@@ -392,5 +397,9 @@ nlohmann::json to_json(const Scenario& s, const RunResult& r) {
   j["expect_pass"] = all;
   return j;
 }
+
+}  // namespace
+
+std::string summary_json(const Scenario& s, const RunResult& r) { return to_json(s, r).dump(2); }
 
 }  // namespace seaway::engine

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -86,7 +85,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts = {});
 /// oscillation gives its damped natural period. NaN with fewer than 3 crossings.
 double zero_crossing_period(const std::vector<double>& t, const std::vector<double>& x);
 
-/// The summary document (also written to outputs.summary).
-nlohmann::json to_json(const Scenario& s, const RunResult& r);
+/// The summary document as JSON text (also written to outputs.summary).
+std::string summary_json(const Scenario& s, const RunResult& r);
 
 }  // namespace seaway::engine

@@ -1,14 +1,12 @@
 #pragma once
-// Scenario files (JSON): a world (sea state, depth, duration, time step, seed), vessels (hull,
-// initial pose and speed, controls, a schedule of timed commands or a standard manoeuvre),
-// outputs, and an `expect` section of metrics with tolerances (the regression runner's input).
-// Every key, unit and default: docs/engine.md, "Scenario files". Reading is strict: unknown
-// keys and bad values fail at load with one line naming the file and the key's full path
-// ("run.json: vessels[0].hull.mas: unknown key"). A Scenario is the model: immutable once read.
+// A scenario as plain data: a world (sea state, depth, duration, time step, seed), vessels
+// (hull, initial pose and speed, controls, a schedule of timed commands or a standard
+// manoeuvre), outputs, and an `expect` section of metrics with tolerances (the regression
+// runner's input). Scenario files are read into it by config/scenario_json.h (every key, unit
+// and default: docs/engine.md, "Scenario files"). A Scenario is the model: immutable once read.
 #include <filesystem>
 #include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,9 +51,9 @@ struct VesselSpec {
   double x_m = 0.0, y_m = 0.0;  ///< G's horizontal position (east, north) [m]
   double heading_rad = 0.0;     ///< compass heading, clockwise from north [rad]
   double heel_rad = 0.0,
-         trim_rad = 0.0;                 ///< initial heel (> 0 starboard down), trim (> 0 bow down)
-  double heave_m = 0.0;  ///< initial rise of G above its equilibrium height [m] (decay tests)
-  double speed_m_s = 0.0;                ///< initial forward speed [m/s]
+         trim_rad = 0.0;   ///< initial heel (> 0 starboard down), trim (> 0 bow down)
+  double heave_m = 0.0;    ///< initial rise of G above its equilibrium height [m] (decay tests)
+  double speed_m_s = 0.0;  ///< initial forward speed [m/s]
   /// A load put aboard at t = 0 (scenario keys extra_mass_kg, extra_mass_z_m): a point mass
   /// on the vertical through G at height extra_mass_z_m above the keel. `hull` is then the
   /// loaded hull (mass, G and gyradii combined); `unloaded_hull` the hull as read, whose
@@ -66,7 +64,7 @@ struct VesselSpec {
   /// --dis-id flag's numbering (docs/interop.md).
   std::vector<int> dis_entity_id;
   std::shared_ptr<const buoyancy::Hull> unloaded_hull;  ///< null without a load
-  Controls controls;                     ///< initial controls
+  Controls controls;                                    ///< initial controls
   std::vector<ControlCommand> schedule;  ///< incl. the commands a manoeuvre expands into
   Manoeuvre manoeuvre;
   RestraintSpec restraint;
@@ -113,8 +111,8 @@ struct GoldenSpec {
 /// outputs, docs/interop.md). Flags (--origin, --start-time) override it.
 struct GeoSpec {
   bool given = false;
-  double origin_lat_deg = 0.0;  ///< geodetic latitude of the world origin [deg], WGS-84
-  double origin_lon_deg = 0.0;  ///< longitude [deg], east positive
+  double origin_lat_deg = 0.0;   ///< geodetic latitude of the world origin [deg], WGS-84
+  double origin_lon_deg = 0.0;   ///< longitude [deg], east positive
   double origin_height_m = 0.0;  ///< height above the ellipsoid [m]
   std::string start_utc;         ///< UTC at t = 0, "YYYY-MM-DDThh:mm:ssZ" ("" = the default)
 };
@@ -134,8 +132,8 @@ struct Scenario {
   /// The linear-model metrics (engine/linear_metrics.h) use the record from this time on [s];
   /// unset (NaN): half the duration.
   double transient_s = std::numeric_limits<double>::quiet_NaN();
-  int sea_components = 0;  ///< number of wave components the sea builds (0 = calm)
-  std::vector<VesselSpec> vessels;   ///< the physics vessels, in file order
+  int sea_components = 0;           ///< number of wave components the sea builds (0 = calm)
+  std::vector<VesselSpec> vessels;  ///< the physics vessels, in file order
   /// RAO-driven traffic (vessels with "model": "rao"), in file order; not simulated by
   /// run_scenario (no metrics, no recording columns).
   std::vector<VesselSpec> traffic;
@@ -143,13 +141,6 @@ struct Scenario {
   std::vector<Expectation> expect;
   std::optional<GoldenSpec> golden;
 };
-
-/// Reads a scenario. file names the source in messages; base_dir resolves hull file paths.
-Scenario read_scenario(const nlohmann::json& j, const std::string& file,
-                       const std::filesystem::path& base_dir);
-/// Reads a scenario file: a bundled name ("box_barge_waves" → assets/scenarios/…json, or when
-/// not there assets/scenarios/regress/…json, e.g. "ship120_turning_circle"), or a path.
-Scenario load_scenario(const std::string& name_or_path);
 
 /// Metric names every vessel has, and those of its manoeuvre (docs/engine.md, "Metrics").
 std::vector<std::string> scenario_metric_names(const Manoeuvre& m);

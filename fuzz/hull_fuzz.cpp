@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "config/json_reader.h"
 #include "core/error.h"
 #include "fuzz/fuzz_support.h"
@@ -11,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const auto j = seaway::config::parse_json(seaway::fuzz::bytes(data, size), "fuzz.json");
-    (void)seaway::buoyancy::read_hull(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls");
+    (void)seaway::config::read_hull(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls");
   } catch (const seaway::Error&) {
   }
   return 0;

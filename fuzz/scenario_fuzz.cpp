@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "config/json_reader.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/scenario.h"
 #include "fuzz/fuzz_support.h"
@@ -12,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const auto j = seaway::config::parse_json(seaway::fuzz::bytes(data, size), "fuzz.json");
-    (void)seaway::engine::read_scenario(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/scenarios");
+    (void)seaway::config::read_scenario(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/scenarios");
   } catch (const seaway::Error&) {
   }
   return 0;

@@ -57,3 +57,8 @@ if(NOT SEAWAY_SANITIZE)
   set_tests_properties(ocean.OceanSurfaceThreads.tsan PROPERTIES LABELS "unit;tsan"
                        ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1")
 endif()
+
+# The modules' dependency direction (docs/architecture.md) and "no file reading in the physics
+# modules" (issue 13), checked on the sources; it fails naming every offending include.
+add_test(NAME layering.DependencyDirection COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh)
+set_tests_properties(layering.DependencyDirection PROPERTIES LABELS "unit")

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/drive_sim.h"
+#include "config/hull_json.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
 
@@ -19,7 +21,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 engine::Scenario scenario(const std::string& text) {
-  return engine::read_scenario(nlohmann::json::parse(text), "t.json", buoyancy::asset_dir());
+  return config::read_scenario(nlohmann::json::parse(text), "t.json", buoyancy::asset_dir());
 }
 
 // two ship120s 600 m apart in calm water; "a" orders 10° starboard rudder at t = 5 s
@@ -95,7 +97,7 @@ TEST(DriveFleet, ASpawnedVesselFloatsAtItsEquilibriumClearOfTheOthers) {
   EXPECT_LT((sim.vessel_state(k).pose.p_WB - g0).head<2>().norm(), 400.0);
   // its equilibrium in the world's water, the selected vessel's heading
   engine::VesselSpec spec;
-  spec.hull = std::make_shared<buoyancy::Hull>(buoyancy::load_hull("box_barge"));
+  spec.hull = std::make_shared<buoyancy::Hull>(config::load_hull("box_barge"));
   const buoyancy::Pose eq = engine::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
   EXPECT_NEAR(sim.vessel_state(k).pose.p_WB.z(), eq.p_WB.z(), 1e-9);
   EXPECT_NEAR(render::heading_of(sim.vessel_state(k).pose.R_WB), 0.0, 1e-9);

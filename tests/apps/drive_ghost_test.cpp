@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "apps/drive_sim.h"
+#include "config/scenario_json.h"
 #include "engine/runner.h"
 
 namespace seaway::apps {
@@ -32,8 +33,7 @@ TEST(DriveGhost, TheLinearGhostRollsWithTheSlopeLikeThePhysicsHull) {
                            R"(, "period_s": )" + std::to_string(T) +
                            R"(, "direction_deg": 90, "ramp_s": 30}},
       "vessels": [{"name": "b", "hull": "box_barge", "heading_deg": 0}]})";
-  DriveSim sim(engine::read_scenario(nlohmann::json::parse(text), "t.json",
-                                     buoyancy::asset_dir()));
+  DriveSim sim(config::read_scenario(nlohmann::json::parse(text), "t.json", buoyancy::asset_dir()));
   // the linear model arrives from its background thread (seconds); until then the box has no
   // ghost at all (the closed form, fitted to ship sections, refuses C_B = 1)
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,8 +54,8 @@ TEST(DriveGhost, TheLinearGhostRollsWithTheSlopeLikeThePhysicsHull) {
     ghost_max = std::max(ghost_max, std::abs(s.ghost_roll_deg));
     phys_max = std::max(phys_max, std::abs(s.roll_deg));
   }
-  std::printf("roll amplitude: expected %.3f deg, ghost %.3f deg, physics %.3f deg\n",
-              expected_deg, ghost_max, phys_max);
+  std::printf("roll amplitude: expected %.3f deg, ghost %.3f deg, physics %.3f deg\n", expected_deg,
+              ghost_max, phys_max);
   EXPECT_NEAR(ghost_max / expected_deg, 1.0, 0.1) << "ghost " << ghost_max << "°";
   // the physics hull also has its quadratic bilge drag and free sway: 15 %
   EXPECT_NEAR(phys_max / expected_deg, 1.0, 0.15) << "physics " << phys_max << "°";

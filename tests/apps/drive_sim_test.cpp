@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/scenario.h"
 
@@ -26,7 +27,7 @@ ocean::SeaStateSpec calm_regular() {
 
 // ship120 at rest heading 030 in the default sea (the default scenario has her under way)
 engine::Scenario at_rest() {
-  engine::Scenario s = engine::load_scenario("default_drive");
+  engine::Scenario s = config::load_scenario("default_drive");
   s.vessels[0].speed_m_s = 0.0;
   s.vessels[0].controls = {};
   return s;

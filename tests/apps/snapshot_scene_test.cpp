@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "buoyancy/mesh_io.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
 #include "render/context.h"
@@ -218,7 +219,7 @@ TEST(SnapshotScenario, PosesAtTAreTheRecordedOnesAndTheSecondVesselIsDrawnThere)
     ],
     "outputs": {"recording": "rec.csv", "interval_s": 0.5, "summary": ""}
   })");
-  const engine::Scenario s = engine::read_scenario(j, "two.json", buoyancy::asset_dir());
+  const engine::Scenario s = config::read_scenario(j, "two.json", buoyancy::asset_dir());
   ASSERT_EQ(s.vessels.size(), 2u);
   ASSERT_EQ(s.traffic.size(), 1u);
   const double T = 12.0;
@@ -280,7 +281,7 @@ TEST(SnapshotScenario, PosesAtTAreTheRecordedOnesAndTheSecondVesselIsDrawnThere)
 }
 
 TEST(SnapshotScenario, ATimePastTheDurationIsRefused) {
-  engine::Scenario s = engine::load_scenario("box_barge_waves");
+  engine::Scenario s = config::load_scenario("box_barge_waves");
   SnapshotOptions o;
   o.times_s = {s.duration_s + 1.0};
   try {

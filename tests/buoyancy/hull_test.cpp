@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "buoyancy/hydrostatics.h"
+#include "config/hull_json.h"
 #include "core/error.h"
 
 namespace seaway::buoyancy {
@@ -18,12 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string load_error(const std::string& text, const std::string& name = "bad.json") {
-  const fs::path dir = fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;
   try {
-    load_hull(p.string());
+    config::load_hull(p.string());
   } catch (const Error& e) {
     std::string msg = e.what();
     const std::string prefix = p.string() + ": ";
@@ -39,7 +41,7 @@ TEST(Hull, BundledHullsLoadAndFloat) {
   for (const char* want : {"wigley1", "wigley3", "box_barge", "hemisphere", "ship120"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   for (const auto& n : names) {
-    const Hull h = load_hull(n);
+    const Hull h = config::load_hull(n);
     EXPECT_TRUE(h.warnings.empty()) << n;
     EXPECT_GT(h.mass_kg, 0) << n;
     const Equilibrium e =
@@ -56,19 +58,19 @@ TEST(Hull, BundledHullsLoadAndFloat) {
 
 TEST(Hull, Wigley3MassMatchesReportVolume) {
   // wigley_hulls.csv: model III displaces 0.078 m³ of fresh water
-  const Hull h = load_hull("wigley3");
+  const Hull h = config::load_hull("wigley3");
   EXPECT_NEAR(h.mass_kg / (1000 * 0.078), 1.0, 0.005);
 }
 
 TEST(Hull, BoxBargeFromFileMatchesAnalyticHydrostatics) {
-  const Hull h = load_hull("box_barge");
+  const Hull h = config::load_hull("box_barge");
   const Hydrostatics s = compute_hydrostatics(h.mesh_H, {2.0, 0, 0}, 1025, 9.81, h.mass_kg, h.cg_H);
   EXPECT_NEAR(s.volume_m3, 30 * 10 * 2, 1e-9);
   EXPECT_NEAR(s.gm_t_m, 1 + 100.0 / 24 - 2.5, 1e-9);
 }
 
 TEST(Hull, ShipHasActuatorsAndVisualMesh) {
-  const Hull h = load_hull("ship120");
+  const Hull h = config::load_hull("ship120");
   EXPECT_EQ(h.propellers.size(), 1u);
   EXPECT_EQ(h.rudders.size(), 1u);
   EXPECT_TRUE(fs::exists(h.visual_mesh_file));
@@ -111,7 +113,8 @@ TEST(Hull, BadFilesGiveOneClearLine) {
 }
 
 TEST(Hull, OpenMeshFileIsRejectedNamingTheHull) {
-  const fs::path dir = fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "open.obj")
       << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n";
@@ -125,11 +128,12 @@ TEST(Hull, OpenMeshFileIsRejectedNamingTheHull) {
 // mass_kg without a centre of gravity: G goes under B at the level draft, KG defaults to the
 // height of the mesh's volume centroid (1.5 m for a 3 m deep box)
 TEST(Hull, MassWithoutCgFloatsLevel) {
-  const fs::path dir = fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_hull_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "m.json") << R"({"geometry": {"generator": "box", "length_m": 10,
       "beam_m": 4, "depth_m": 3}, "mass_kg": 61500, "water_density_kg_m3": 1025})";
-  const Hull h = load_hull((dir / "m.json").string());
+  const Hull h = config::load_hull((dir / "m.json").string());
   EXPECT_NEAR(h.cg_H.z(), 1.5, 1e-12);
   EXPECT_NEAR(h.cg_H.x(), 0.0, 1e-9);
   EXPECT_NEAR(h.cg_H.y(), 0.0, 1e-9);
@@ -140,7 +144,7 @@ TEST(Hull, MassWithoutCgFloatsLevel) {
 
 TEST(Hull, UnknownBundledNameListsTheBundledOnes) {
   try {
-    load_hull("titanic");
+    config::load_hull("titanic");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("wigley3"), std::string::npos) << e.what();
@@ -148,7 +152,7 @@ TEST(Hull, UnknownBundledNameListsTheBundledOnes) {
 }
 
 TEST(Hull, MassMatrixAndBodyFrame) {
-  const Hull h = load_hull("box_barge");
+  const Hull h = config::load_hull("box_barge");
   const auto M = h.mass_matrix();
   EXPECT_DOUBLE_EQ(M(0, 0), h.mass_kg);
   EXPECT_DOUBLE_EQ(M(3, 3), h.mass_kg * 3.5 * 3.5);

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 
 namespace seaway::buoyancy {
 namespace {
@@ -22,7 +23,7 @@ Hull box(const std::string& extra = "") {
       "depth_m": 4, "nx": 60, "ny": 20, "nz": 8}, "water_density_kg_m3": 1025, "float_at_draft_m": 2,
       "kg_m": 2.5, "gyradii_m": [3.5, 7.5, 7.5])" +
       extra + "}";
-  return read_hull(nlohmann::json::parse(j), "box.json", ".");
+  return config::read_hull(nlohmann::json::parse(j), "box.json", ".");
 }
 
 TEST(LinearModel, HeaveFroudeKrylovOfABoxInHeadSeas) {
@@ -101,7 +102,7 @@ namespace {
 TEST(LinearModel, StiffnessAtRestIsTheHydrostaticOne) {
   // C = −∂τ/∂q of the panel forces equals the analytic hydrostatic stiffness (WAMIT eq. 3.3)
   for (const char* name : {"box_barge", "wigley3"}) {
-    const Hull h = load_hull(name);
+    const Hull h = config::load_hull(name);
     const LinearModel m(h, 0.0);
     const Matrix6d& C = m.stiffness();
     const Matrix6d& H = m.equilibrium().stiffness;

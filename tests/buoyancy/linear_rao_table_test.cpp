@@ -12,6 +12,7 @@
 #include "buoyancy/hull.h"
 #include "buoyancy/linear_model.h"
 #include "buoyancy/rao_vessel.h"
+#include "config/hull_json.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::buoyancy {
@@ -20,7 +21,7 @@ namespace {
 constexpr double kG = 9.81;
 
 const Hull& barge() {
-  static const Hull h = load_hull("box_barge");
+  static const Hull h = config::load_hull("box_barge");
   return h;
 }
 

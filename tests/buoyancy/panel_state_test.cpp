@@ -11,6 +11,7 @@
 #include "buoyancy/hull.h"
 #include "buoyancy/hydrostatics.h"
 #include "buoyancy/panel_forces.h"
+#include "config/hull_json.h"
 #include "ocean/sea_state.h"
 
 namespace {
@@ -50,7 +51,7 @@ TEST(PanelState, EvaluationAllocatesNothing) {
 #ifndef SEAWAY_COUNT_ALLOCATIONS
   GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
 #endif
-  const Hull h = load_hull("ship120");
+  const Hull h = config::load_hull("ship120");
   const PanelModel m(h);
   const long at_start = g_allocations.load();
   PanelState s(m);
@@ -72,7 +73,7 @@ TEST(PanelState, EvaluationAllocatesNothing) {
 }
 
 TEST(PanelState, Deterministic) {
-  const Hull h = load_hull("box_barge");
+  const Hull h = config::load_hull("box_barge");
   const PanelModel m(h);
   PanelState a(m), b(m);
   const ocean::WaveField f = sea();
@@ -90,7 +91,7 @@ TEST(PanelState, Deterministic) {
 
 TEST(PanelState, BundledHullsFloatUnderPanelForces) {
   for (const auto& name : bundled_hulls()) {
-    const Hull h = load_hull(name);
+    const Hull h = config::load_hull(name);
     const Equilibrium e =
         solve_equilibrium(h.mesh_H, h.mass_kg, h.cg_H, h.water_density_kg_m3, 9.81);
     const Eigen::Isometry3d T = attitude_pose(e.hydrostatics.attitude);

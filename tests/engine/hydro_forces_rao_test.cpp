@@ -15,6 +15,7 @@
 #include <cstdio>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
 #include "engine/towing_tank.h"
@@ -28,7 +29,7 @@ TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
     auto db = config::load_hydrodynamics(h);
     return db ? std::make_shared<const hydro::Database>(std::move(*db)) : nullptr;
   });
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   const double a = 5.0, rho = 1025.0, g = 9.81;
   const double m0 = rho * 2.0 / 3.0 * M_PI * a * a * a, C = rho * g * M_PI * a * a;
   const auto table = config::read_hulme_table(std::string(SEAWAY_REFERENCE_DIR) +

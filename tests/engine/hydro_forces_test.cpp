@@ -20,11 +20,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <complex>
+#include <cstdio>
 #include <vector>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
 #include "engine/world.h"
@@ -124,7 +125,7 @@ std::vector<double> engine_decay(const buoyancy::Hull& hull,
 }
 
 TEST(HydroForces, AddedMassIsAInfinity) {
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
   const VesselDef def(hull, "hemi", WorldOptions{}, db, 0.0);
@@ -136,7 +137,7 @@ TEST(HydroForces, AddedMassIsAInfinity) {
 }
 
 TEST(HydroForces, HemisphereHeaveDecayMatchesLinearCummins) {
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
   std::vector<double> ts;
@@ -161,7 +162,7 @@ TEST(HydroForces, HemisphereHeaveDecayMatchesLinearCummins) {
 }
 
 TEST(HydroForces, StateSpaceMatchesConvolution) {
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
   std::vector<double> ts;

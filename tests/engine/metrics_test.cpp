@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/runner.h"
@@ -42,7 +43,7 @@ TEST(Metrics, ARunReportsExactlyWhatTheReaderAccepts) {
                         Case{"wigley3_head_seas_lambda_1p0L", "heave_std_ratio_linear"},
                         Case{"box_barge_jonswap_head_seas", "heave_rao_ratio_linear"}}) {
     SCOPED_TRACE(c.scenario);
-    const Scenario s = load_scenario(c.scenario);
+    const Scenario s = config::load_scenario(c.scenario);
     RunOptions o;
     o.duration_s = 2.0;
     const RunResult r = run_scenario(s, o);
@@ -57,12 +58,13 @@ TEST(Metrics, ARunReportsExactlyWhatTheReaderAccepts) {
     for (const auto& n : reported) {
       j["expect"] = nlohmann::json::array(
           {{{"vessel", s.vessels[0].name}, {"metric", n}, {"value", 0}, {"tolerance", 1}}});
-      EXPECT_NO_THROW(read_scenario(j, s.file, std::filesystem::path(s.file).parent_path())) << n;
+      EXPECT_NO_THROW(config::read_scenario(j, s.file, std::filesystem::path(s.file).parent_path()))
+          << n;
     }
     j["expect"] = nlohmann::json::array(
         {{{"vessel", s.vessels[0].name}, {"metric", c.foreign}, {"value", 0}, {"tolerance", 1}}});
     try {
-      read_scenario(j, s.file, std::filesystem::path(s.file).parent_path());
+      config::read_scenario(j, s.file, std::filesystem::path(s.file).parent_path());
       ADD_FAILURE() << c.foreign << " accepted";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(c.foreign), std::string::npos) << e.what();

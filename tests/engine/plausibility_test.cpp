@@ -12,6 +12,7 @@
 #include <regex>
 #include <string>
 
+#include "config/scenario_json.h"
 #include "engine/runner.h"
 #include "engine/scenario.h"
 
@@ -51,7 +52,7 @@ fs::path scratch(const std::string& name) {
 // explicit step amplifies every oscillation. The guard must stop it, with the diagnostic.
 TEST(Plausibility, AThrownSphereStopsTheRunWithTheDiagnostic) {
   const Scenario s =
-      read_scenario(sphere_scenario(0.01, 14.0, 15.0, 0.05, 600.0), "ball.json", ".");
+      config::read_scenario(sphere_scenario(0.01, 14.0, 15.0, 0.05, 600.0), "ball.json", ".");
   const fs::path d = scratch("ball");
   RunOptions o;
   o.out_dir = d;
@@ -69,7 +70,8 @@ TEST(Plausibility, AThrownSphereStopsTheRunWithTheDiagnostic) {
 
 // The same sea with a sphere of 1 m at a step that resolves it: thrown about, never stopped.
 TEST(Plausibility, ABuoyRidingTheSameSeaIsNeverStopped) {
-  const Scenario s = read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 120.0), "buoy.json", ".");
+  const Scenario s =
+      config::read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 120.0), "buoy.json", ".");
   RunOptions o;
   o.out_dir = scratch("buoy");
   const RunResult r = run_scenario(s, o);
@@ -82,7 +84,8 @@ TEST(Plausibility, ABuoyRidingTheSameSeaIsNeverStopped) {
 // The bounds exceed what the sea can do: a wave crest (Σa) and the orbital speed bound
 // (Σ a ω, deep water) for a calm sea reduce to the hull's own size.
 TEST(Plausibility, BoundsInCalmWaterAreTheHullsSize) {
-  const Scenario s = read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 1.0), "b.json", ".");
+  const Scenario s =
+      config::read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 1.0), "b.json", ".");
   const ocean::WaveField calm;
   const buoyancy::Hull& h = *s.vessels[0].hull;
   const double L = h.extent_m().maxCoeff();
@@ -99,7 +102,8 @@ TEST(Plausibility, BoundsInCalmWaterAreTheHullsSize) {
 // Undamped heave period of the half-submerged sphere without added mass:
 // C33 = ρ g π r², m = ρ (2/3) π r³ → T = 2π √(2r / (3g)) (0.1638 s for r = 1 cm).
 TEST(Plausibility, ATimeStepTooLongForTheHeavePeriodIsNamedWithThePeriod) {
-  const Scenario s = read_scenario(sphere_scenario(0.01, 1.0, 8.0, 0.05, 10.0), "ball.json", ".");
+  const Scenario s =
+      config::read_scenario(sphere_scenario(0.01, 1.0, 8.0, 0.05, 10.0), "ball.json", ".");
   const auto w = time_step_warnings(s);
   ASSERT_FALSE(w.empty());
   const std::regex re(R"(only ([0-9.]+) steps per heave period ([0-9.]+) s of vessel 'ball')");
@@ -119,7 +123,7 @@ TEST(Plausibility, ATimeStepTooLongForTheHeavePeriodIsNamedWithThePeriod) {
 // Head seas at speed shorten the shortest wave: ω_e = ω + k U.
 TEST(Plausibility, TheShortestEncounteredWaveIsChecked) {
   nlohmann::json j = sphere_scenario(1.0, 2.0, 4.0, 0.04, 10.0);
-  const Scenario still = read_scenario(j, "w.json", ".");
+  const Scenario still = config::read_scenario(j, "w.json", ".");
   const ocean::WaveField& f = *scenario_wave_field(still);
   double w_max = 0, k_max = 0;
   for (const auto& c : f.components())
@@ -129,12 +133,12 @@ TEST(Plausibility, TheShortestEncounteredWaveIsChecked) {
   const double dt = 0.5 * (2 * M_PI / w_max + 2 * M_PI / (w_max + k_max * U)) / 20.0;
   j["world"]["time_step_s"] = dt;
   bool sea_warning = false;
-  for (const auto& l : time_step_warnings(read_scenario(j, "w.json", ".")))
+  for (const auto& l : time_step_warnings(config::read_scenario(j, "w.json", ".")))
     sea_warning = sea_warning || l.find("shortest wave") != std::string::npos;
   EXPECT_FALSE(sea_warning);
   j["vessels"][0]["speed_m_s"] = U;
   sea_warning = false;
-  for (const auto& l : time_step_warnings(read_scenario(j, "w.json", ".")))
+  for (const auto& l : time_step_warnings(config::read_scenario(j, "w.json", ".")))
     sea_warning = sea_warning || l.find("shortest wave") != std::string::npos;
   EXPECT_TRUE(sea_warning);
 }
@@ -144,7 +148,7 @@ TEST(Plausibility, BundledScenariosNeedNoWarning) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(buoyancy::asset_dir() / "scenarios" / "regress")) {
     if (e.path().extension() != ".json") continue;
-    const Scenario s = load_scenario(e.path().string());
+    const Scenario s = config::load_scenario(e.path().string());
     for (const auto& w : time_step_warnings(s)) ADD_FAILURE() << w;
     ++n;
   }

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "config/hull_json.h"
+
 namespace seaway::engine {
 namespace {
 
@@ -32,7 +34,7 @@ TEST(Recorder, WritesAtomicallyAndRowsMatchTheHeader) {
   const fs::path dir = fs::temp_directory_path() / ("b5_recorder_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  static const buoyancy::Hull hull = buoyancy::load_hull("box_barge");
+  static const buoyancy::Hull hull = config::load_hull("box_barge");
   World w(std::make_shared<const ocean::WaveField>());
   buoyancy::Pose p;
   p.p_WB.z() = 0.5;

@@ -12,6 +12,8 @@
 #include <limits>
 
 #include "buoyancy/hydrostatics.h"
+#include "config/hull_json.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/energy.h"
 #include "engine/golden.h"
@@ -38,7 +40,7 @@ nlohmann::json base() {
 
 std::string error_of(const nlohmann::json& j) {
   try {
-    read_scenario(j, "s.json", ".");
+    config::read_scenario(j, "s.json", ".");
   } catch (const Error& e) {
     return e.what();
   }
@@ -52,7 +54,7 @@ TEST(RegressRobust, OneSidedExpectations) {
     {"metric": "final_z_m", "min": -0.1},
     {"metric": "final_z_m", "min": -0.1, "max": 0.1},
     {"metric": "final_z_m", "value": 0, "tolerance": 0.1}])");
-  const Scenario s = read_scenario(j, "s.json", ".");
+  const Scenario s = config::read_scenario(j, "s.json", ".");
   ASSERT_EQ(s.expect.size(), 4u);
   const Expectation& mx = s.expect[0];
   EXPECT_TRUE(mx.one_sided);
@@ -80,7 +82,7 @@ TEST(RegressRobust, OneSidedExpectations) {
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.expectations.size(), 4u);
   for (const auto& e : r.expectations) EXPECT_TRUE(e.pass) << e.actual;
-  const nlohmann::json sum = to_json(s, r);
+  const nlohmann::json sum = nlohmann::json::parse(summary_json(s, r));
   EXPECT_EQ(sum["expect"][0]["max"], 0.1);
   EXPECT_FALSE(sum["expect"][0].contains("value"));
 }
@@ -170,7 +172,7 @@ TEST(RegressRobust, ExtraMassCombinesMassGAndInertia) {
   nlohmann::json j = base();
   j["vessels"][0]["extra_mass_kg"] = 1e5;
   j["vessels"][0]["extra_mass_z_m"] = 0.5;
-  const Scenario s = read_scenario(j, "s.json", ".");
+  const Scenario s = config::read_scenario(j, "s.json", ".");
   const VesselSpec& v = s.vessels[0];
   ASSERT_TRUE(v.unloaded_hull);
   const buoyancy::Hull& h0 = *v.unloaded_hull;
@@ -198,7 +200,7 @@ TEST(RegressRobust, OverloadedBoxSinksAtTheDragTerminalSpeed) {
   j["world"]["duration_s"] = 30;
   j["vessels"][0]["extra_mass_kg"] = 1e6;
   j["vessels"][0]["extra_mass_z_m"] = 1.0;
-  const Scenario s = read_scenario(j, "s.json", ".");
+  const Scenario s = config::read_scenario(j, "s.json", ".");
   const RunResult r = run_scenario(s);
   ASSERT_TRUE(r.ok) << r.error;
   const VesselResult& v = r.vessels[0];
@@ -217,7 +219,7 @@ TEST(RegressRobust, HullReleasedWithNoWetPanelFallsAndFloats) {
   nlohmann::json j = base();
   j["world"]["duration_s"] = 5;
   j["vessels"][0]["heave_m"] = 2.0;
-  const RunResult r = run_scenario(read_scenario(j, "s.json", "."));
+  const RunResult r = run_scenario(config::read_scenario(j, "s.json", "."));
   ASSERT_TRUE(r.ok) << r.error;
   const VesselResult& v = r.vessels[0];
   EXPECT_TRUE(std::isfinite(v.metric("final_z_m")));
@@ -226,7 +228,7 @@ TEST(RegressRobust, HullReleasedWithNoWetPanelFallsAndFloats) {
 }
 
 TEST(RegressRobust, CalmWaterEnergyIsTheHydrostaticPotential) {
-  const buoyancy::Hull h = buoyancy::read_hull(nlohmann::json::parse(kBox), "box", ".");
+  const buoyancy::Hull h = config::read_hull(nlohmann::json::parse(kBox), "box", ".");
   CalmWaterEnergy e(h, 1025.0, 9.81);
   const double rho_g = 1025.0 * 9.81;
   // level at draft T: ∇ = L B T, ∫ z dV = −L B T²/2; G at KG − T above the water
@@ -268,7 +270,7 @@ TEST(RegressRobust, CalmDecayLosesEnergyAndWavesGiveNoEnergy) {
   nlohmann::json j = base();
   j["world"]["duration_s"] = 10;
   j["vessels"][0]["heave_m"] = 0.2;
-  const RunResult r = run_scenario(read_scenario(j, "s.json", "."));
+  const RunResult r = run_scenario(config::read_scenario(j, "s.json", "."));
   ASSERT_TRUE(r.ok) << r.error;
   const VesselResult& v = r.vessels[0];
   // E(0) = ½ C33 z² (+ a little: the wall-sided box is linear in heave) = ½ ρ g 160 · 0.04
@@ -277,7 +279,7 @@ TEST(RegressRobust, CalmDecayLosesEnergyAndWavesGiveNoEnergy) {
   EXPECT_LT(v.metric("final_energy_ratio"), 0.9);
   j["world"]["sea"] = {
       {"type", "regular"}, {"height_m", 0.5}, {"period_s", 6}, {"direction_deg", 0}};
-  const RunResult w = run_scenario(read_scenario(j, "s.json", "."));
+  const RunResult w = run_scenario(config::read_scenario(j, "s.json", "."));
   ASSERT_TRUE(w.ok) << w.error;
   EXPECT_TRUE(std::isnan(w.vessels[0].metric("max_energy_ratio")));
 }
@@ -293,7 +295,7 @@ TEST(RegressRobust, CollisionConservesMomentumAndReportsPenetration) {
   b["heading_deg"] = 90;
   b["position_m"] = {20.3, 0};
   j["vessels"].push_back(b);
-  const RunResult r = run_scenario(read_scenario(j, "s.json", "."));
+  const RunResult r = run_scenario(config::read_scenario(j, "s.json", "."));
   ASSERT_TRUE(r.ok) << r.error;
   const VesselResult& va = r.vessels[0];
   const VesselResult& vb = r.vessels[1];
@@ -351,7 +353,7 @@ TEST(RegressRobust, RunnerRecordsGoldenChannels) {
   j["vessels"][0]["heave_m"] = 0.1;
   j["outputs"]["interval_s"] = 0.5;
   j["golden"] = {{"file", "g.csv"}, {"channels", {{"a.z_m", {{"l2", 1e-6}}}}}};
-  const Scenario s = read_scenario(j, "s.json", "/some/dir");
+  const Scenario s = config::read_scenario(j, "s.json", "/some/dir");
   ASSERT_TRUE(s.golden);
   EXPECT_EQ(s.golden->file, std::filesystem::path("/some/dir/g.csv"));
   const RunResult r = run_scenario(s);

@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "config/hull_json.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
 #include "engine/scenario.h"
@@ -19,7 +21,7 @@ namespace seaway::engine {
 namespace {
 
 TEST(Restraint, StiffnessAndDampingFromInertiaAndPeriod) {
-  const buoyancy::Hull h = buoyancy::load_hull("wigley3");
+  const buoyancy::Hull h = config::load_hull("wigley3");
   const Restraint r = soft_restraint(h, 15.0, 0.7);
   const Eigen::Matrix<double, 6, 6> M = h.mass_matrix() + h.added_mass;
   const double wn = 2 * M_PI / 15.0;
@@ -74,7 +76,7 @@ nlohmann::json towed(double duration) {
 TEST(Restraint, ATowedHullStaysWithItsCarriage) {
   // calm water, towed at Fn 0.2 heading 030°: the feed-forward tow force balances the
   // resistance, so after 20 s G is where the carriage is and moves at U along the heading
-  const Scenario s = read_scenario(towed(20.0), "t.json", ".");
+  const Scenario s = config::read_scenario(towed(20.0), "t.json", ".");
   ASSERT_TRUE(s.vessels[0].restraint.enabled);
   EXPECT_DOUBLE_EQ(s.vessels[0].restraint.damping_ratio, 0.7);
   const RunResult r = run_scenario(s);
@@ -91,7 +93,7 @@ TEST(Restraint, ATowedHullStaysWithItsCarriage) {
 
 std::string error_of(const nlohmann::json& j) {
   try {
-    read_scenario(j, "s.json", ".");
+    config::read_scenario(j, "s.json", ".");
   } catch (const Error& e) {
     return e.what();
   }
@@ -155,10 +157,10 @@ TEST(Restraint, ScenarioKeysAndMetricRequirementsAreChecked) {
 TEST(Restraint, CatalogueManoeuvresAreBundledNames) {
   // the IMO manoeuvres live in the regression catalogue and still load by name (seaway run)
   for (const char* n : {"ship120_turning_circle", "ship120_zigzag_10_10", "ship120_stopping"}) {
-    const Scenario s = load_scenario(n);
+    const Scenario s = config::load_scenario(n);
     EXPECT_NE(s.file.find("scenarios/regress/"), std::string::npos) << n;
   }
-  EXPECT_EQ(load_scenario("box_barge_waves").file.find("regress"), std::string::npos);
+  EXPECT_EQ(config::load_scenario("box_barge_waves").file.find("regress"), std::string::npos);
 }
 
 }  // namespace

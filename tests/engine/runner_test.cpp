@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "engine/recorder.h"
 #include "engine/state_hash.h"
@@ -46,7 +47,7 @@ nlohmann::json box_scenario(double duration) {
 std::string slurp(const fs::path& p) { return read_file(p); }
 
 TEST(Runner, SameScenarioTwiceGivesBitIdenticalRecordings) {
-  const Scenario s = read_scenario(box_scenario(5), "box.json", ".");
+  const Scenario s = config::read_scenario(box_scenario(5), "box.json", ".");
   const fs::path d1 = scratch("det1"), d2 = scratch("det2");
   RunOptions o1, o2;
   o1.out_dir = d1;
@@ -71,7 +72,7 @@ TEST(Runner, SameScenarioTwiceGivesBitIdenticalRecordings) {
 }
 
 TEST(Runner, RecordingHeaderMatchesRowsAndIsCommitted) {
-  const Scenario s = read_scenario(box_scenario(1), "box.json", ".");
+  const Scenario s = config::read_scenario(box_scenario(1), "box.json", ".");
   const fs::path d = scratch("rec");
   RunOptions o;
   o.out_dir = d;
@@ -108,7 +109,7 @@ TEST(Runner, NonFiniteStateStopsTheRunAfterFlushingTheRecording) {
   j["vessels"].erase(1);
   // start it off its equilibrium so there is a heave velocity to amplify
   j["vessels"][0]["trim_deg"] = 2;
-  const Scenario s = read_scenario(j, "broken.json", ".");
+  const Scenario s = config::read_scenario(j, "broken.json", ".");
   const fs::path d = scratch("nan");
   RunOptions o;
   o.out_dir = d;
@@ -131,7 +132,7 @@ TEST(Runner, NonFiniteStateStopsTheRunAfterFlushingTheRecording) {
 }
 
 TEST(Runner, InitialPoseFloatsAtEquilibriumOnTheCompassHeading) {
-  const Scenario s = read_scenario(box_scenario(1), "box.json", ".");
+  const Scenario s = config::read_scenario(box_scenario(1), "box.json", ".");
   const buoyancy::Pose p = initial_pose(s.vessels[1], 1025, 9.81);  // box_barge, heading north
   const Attitude a = attitude_of(p.R_WB);
   EXPECT_NEAR(a.heading_rad, 0, 1e-9);

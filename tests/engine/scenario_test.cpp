@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 
+#include "config/scenario_json.h"
 #include "core/error.h"
 
 namespace seaway::engine {
@@ -28,7 +29,7 @@ nlohmann::json base() {
 
 std::string error_of(const nlohmann::json& j) {
   try {
-    read_scenario(j, "s.json", ".");
+    config::read_scenario(j, "s.json", ".");
   } catch (const Error& e) {
     return e.what();
   }
@@ -39,16 +40,16 @@ TEST(Scenario, BundledScenariosLoad) {
   for (const char* n : {"ship120_calm_full_power", "ship120_turning_circle", "ship120_zigzag_10_10",
                         "ship120_zigzag_20_20", "ship120_stopping", "box_barge_waves"}) {
     SCOPED_TRACE(n);
-    const Scenario s = load_scenario(n);
+    const Scenario s = config::load_scenario(n);
     EXPECT_GT(s.duration_s, 0);
     ASSERT_EQ(s.vessels.size(), 1u);
   }
-  const Scenario tc = load_scenario("ship120_turning_circle");
+  const Scenario tc = config::load_scenario("ship120_turning_circle");
   EXPECT_EQ(tc.vessels[0].manoeuvre.type, ManoeuvreType::kTurningCircle);
   ASSERT_EQ(tc.vessels[0].schedule.size(), 1u);
   EXPECT_NEAR(*tc.vessels[0].schedule[0].rudder_rad, -35 * M_PI / 180, 1e-12);  // starboard
   EXPECT_EQ(tc.vessels[0].schedule[0].t_s, 20);
-  const Scenario w = load_scenario("box_barge_waves");
+  const Scenario w = config::load_scenario("box_barge_waves");
   EXPECT_EQ(w.sea.type, ocean::SeaType::kRegular);
 }
 
@@ -67,7 +68,7 @@ TEST(Scenario, ReadsEveryKey) {
   v["schedule"] = {{{"t_s", 20}, {"rudder_starboard_deg", 35}}, {{"t_s", 5}, {"shaft_rpm", 60}}};
   j["outputs"] = {{"recording", "r.csv"}, {"interval_s", 0.5}, {"summary", ""}};
   j["expect"] = {{{"metric", "final_speed_m_s"}, {"value", 3}, {"tolerance", 0.5}}};
-  const Scenario s = read_scenario(j, "s.json", ".");
+  const Scenario s = config::read_scenario(j, "s.json", ".");
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.sea.seed, 7u);  // the world's seed reaches the sea
   EXPECT_EQ(s.sea.depth_m, 40);
@@ -159,14 +160,14 @@ TEST(Scenario, ManoeuvreMetricsAreKnownToExpect) {
   j["vessels"][0]["hull"] = "ship120";
   j["vessels"][0]["manoeuvre"] = {{"type", "turning_circle"}, {"start_s", 5}};
   j["expect"] = {{{"metric", "tactical_diameter_L"}, {"value", 3}, {"tolerance", 1}}};
-  const Scenario s = read_scenario(j, "s.json", ".");
+  const Scenario s = config::read_scenario(j, "s.json", ".");
   EXPECT_EQ(s.vessels[0].manoeuvre.rudder_rad, 35 * M_PI / 180);
   EXPECT_EQ(s.expect[0].metric, "tactical_diameter_L");
 }
 
 TEST(Scenario, MissingFileNamesIt) {
   try {
-    load_scenario("/nonexistent/x.json");
+    config::load_scenario("/nonexistent/x.json");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/x.json"), std::string::npos);

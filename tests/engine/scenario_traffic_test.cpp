@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/hull_json.h"
+#include "config/scenario_json.h"
 #include "core/error.h"
 #include "engine/actuators.h"
 #include "engine/runner.h"
@@ -23,7 +25,7 @@ nlohmann::json base() {
 
 std::string error_of(const nlohmann::json& j) {
   try {
-    read_scenario(j, "s.json", buoyancy::asset_dir());
+    config::read_scenario(j, "s.json", buoyancy::asset_dir());
   } catch (const Error& e) {
     return e.what();
   }
@@ -31,7 +33,7 @@ std::string error_of(const nlohmann::json& j) {
 }
 
 TEST(ScenarioTraffic, RaoVesselsAreTrafficAndRunIgnoresThem) {
-  const Scenario s = read_scenario(base(), "s.json", buoyancy::asset_dir());
+  const Scenario s = config::read_scenario(base(), "s.json", buoyancy::asset_dir());
   ASSERT_EQ(s.vessels.size(), 1u);
   ASSERT_EQ(s.traffic.size(), 1u);
   EXPECT_EQ(s.traffic[0].name, "t");
@@ -44,7 +46,7 @@ TEST(ScenarioTraffic, RaoVesselsAreTrafficAndRunIgnoresThem) {
   ASSERT_TRUE(r.ok);
   ASSERT_EQ(r.vessels.size(), 1u);
   EXPECT_EQ(r.vessels[0].name, "a");
-  EXPECT_NO_THROW(load_scenario("default_drive"));
+  EXPECT_NO_THROW(config::load_scenario("default_drive"));
 }
 
 TEST(ScenarioTraffic, BadTrafficAndPitchKeysAreOneLineErrors) {
@@ -95,14 +97,14 @@ TEST(ScenarioTraffic, HullPitchKeysAreValidated) {
                    "max_rpm": 300}]})");
   auto err = [&](const nlohmann::json& j) -> std::string {
     try {
-      buoyancy::read_hull(j, "h.json", ".");
+      config::read_hull(j, "h.json", ".");
     } catch (const Error& e) {
       return e.what();
     }
     return "(no error)";
   };
   {
-    const buoyancy::Hull hull = buoyancy::read_hull(h, "h.json", ".");
+    const buoyancy::Hull hull = config::read_hull(h, "h.json", ".");
     EXPECT_FALSE(hull.propellers[0].controllable_pitch);
     EXPECT_FALSE(Actuators(hull).controllable_pitch());
   }
@@ -115,7 +117,7 @@ TEST(ScenarioTraffic, HullPitchKeysAreValidated) {
   EXPECT_NE(err(j).find("pitch_ratio: the initial P/D must lie in pitch_range"), std::string::npos)
       << err(j);
   j["actuators"][0]["pitch_ratio"] = 1.0;
-  const buoyancy::Hull cpp = buoyancy::read_hull(j, "h.json", ".");
+  const buoyancy::Hull cpp = config::read_hull(j, "h.json", ".");
   EXPECT_TRUE(cpp.propellers[0].controllable_pitch);
   EXPECT_DOUBLE_EQ(cpp.propellers[0].min_pitch_ratio, 0.6);
   EXPECT_DOUBLE_EQ(cpp.propellers[0].max_pitch_ratio, 1.2);
@@ -125,7 +127,7 @@ TEST(ScenarioTraffic, HullPitchKeysAreValidated) {
   // the actuator clamps a command to the range and moves at pitch_rate_per_s
   j["actuators"][0]["pitch_range"] = {0.6, 1.2};
   j["actuators"][0]["pitch_rate_per_s"] = 0.1;
-  const buoyancy::Hull fast = buoyancy::read_hull(j, "h.json", ".");
+  const buoyancy::Hull fast = config::read_hull(j, "h.json", ".");
   Actuators act(fast);
   Controls c;
   c.shaft_rpm = 200;

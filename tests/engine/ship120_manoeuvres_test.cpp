@@ -10,13 +10,14 @@
 
 #include <cmath>
 
+#include "config/scenario_json.h"
 #include "engine/runner.h"
 
 namespace seaway::engine {
 namespace {
 
 VesselResult run(const char* name) {
-  const RunResult r = run_scenario(load_scenario(name));
+  const RunResult r = run_scenario(config::load_scenario(name));
   EXPECT_TRUE(r.ok) << r.error;
   return r.vessels.at(0);
 }

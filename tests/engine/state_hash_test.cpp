@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config/hull_json.h"
 #include "core/thread_pool.h"
 #include "ocean/sea_state.h"
 
@@ -25,7 +26,7 @@ std::uint64_t run(int steps, ThreadPool* pool = nullptr) {
   s.spreading_s = 5;
   s.seed = 42;
   auto field = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  static const buoyancy::Hull hull = buoyancy::load_hull("box_barge");
+  static const buoyancy::Hull hull = config::load_hull("box_barge");
   WorldOptions o;
   o.pool = pool;
   World w(field, o);

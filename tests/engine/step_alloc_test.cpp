@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "config/hull_json.h"
 #include "config/hydro/loader.h"
 #include "core/thread_pool.h"
 #include "engine/world.h"
@@ -27,7 +28,7 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
   s.spreading_s = 5;
   s.seed = 3;
   auto field = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  const buoyancy::Hull hull = buoyancy::load_hull("ship120");
+  const buoyancy::Hull hull = config::load_hull("ship120");
   ThreadPool pool(2);
   for (bool parallel : {false, true}) {
     for (bool coriolis : {false, true}) {
@@ -75,7 +76,7 @@ TEST(StepAlloc, DatabaseElementsAllocateNothing) {
   s.components = 32;
   s.seed = 3;
   auto field = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = config::load_hydrodynamics(hull);
   ASSERT_TRUE(db.has_value());
   auto shared = std::make_shared<const hydro::Database>(std::move(*db));

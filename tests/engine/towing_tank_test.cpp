@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "buoyancy/linear_model.h"
+#include "config/hull_json.h"
 
 namespace seaway::engine {
 namespace {
@@ -47,7 +48,7 @@ void expect_close(double phys, double lin, const char* what, double fn, double l
 }
 
 TEST(TowingTank, WigleyIIIHeadSeasMatchesTheLinearModel) {
-  const buoyancy::Hull h = buoyancy::load_hull("wigley3");
+  const buoyancy::Hull h = config::load_hull("wigley3");
   for (double fn : {0.0, 0.2}) {
     for (double lol : {0.5, 0.8, 1.1, 1.5, 2.0, 3.0}) {
       const Pair p = run(h, fn, M_PI, lol);
@@ -65,7 +66,7 @@ TEST(TowingTank, WigleyIIIHeadSeasMatchesTheLinearModel) {
 }
 
 TEST(TowingTank, BoxBargeRollInBeamSeas) {
-  const buoyancy::Hull h = buoyancy::load_hull("box_barge");
+  const buoyancy::Hull h = config::load_hull("box_barge");
   for (double lol : {2.0, 4.0}) {
     const Pair p = run(h, 0.0, M_PI / 2, lol);
     ASSERT_TRUE(p.physics.converged);
@@ -77,7 +78,7 @@ TEST(TowingTank, BoxBargeRollInBeamSeas) {
 TEST(TowingTank, SteepWavesShowTheNonlinearity) {
   // at H/λ = 1/20 near the heave/pitch peak the response departs from the linear model and the
   // second harmonic grows: the measurement is able to see the nonlinearity
-  const buoyancy::Hull h = buoyancy::load_hull("wigley3");
+  const buoyancy::Hull h = config::load_hull("wigley3");
   const double L = h.extent_m().x(), k = 2 * M_PI / (1.2 * L), w = std::sqrt(9.81 * k);
   TowingCase c;
   c.speed_m_s = 0.2 * std::sqrt(9.81 * L);

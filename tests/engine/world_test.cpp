@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "buoyancy/hydrostatics.h"
+#include "config/hull_json.h"
 
 namespace seaway::engine {
 namespace {
@@ -24,7 +25,7 @@ buoyancy::Hull box(const std::string& extra) {
       "kg_m": 2.0, "gyradii_m": [3.5, 7.5, 7.5],
       "panel_drag": {"cd_pressure": 0, "cd_suction": 0, "skin_friction": false})" +
       extra + "}";
-  return buoyancy::read_hull(nlohmann::json::parse(j), "box.json", ".");
+  return config::read_hull(nlohmann::json::parse(j), "box.json", ".");
 }
 
 std::shared_ptr<const ocean::WaveField> calm() {

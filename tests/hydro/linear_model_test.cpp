@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
 
@@ -19,7 +20,7 @@ namespace seaway::hydro {
 namespace {
 
 TEST(LinearModel, HemisphereHeaveRaoMatchesHulme) {
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   const auto db = config::load_hydrodynamics(hull);
   ASSERT_TRUE(db.has_value());
   const LinearModel lm(hull, &*db, 0.0);
@@ -44,7 +45,7 @@ TEST(LinearModel, HemisphereHeaveRaoMatchesHulme) {
 }
 
 TEST(LinearModel, WithoutDatabaseIsTheConstantEstimate) {
-  const buoyancy::Hull hull = buoyancy::load_hull("hemisphere");
+  const buoyancy::Hull hull = config::load_hull("hemisphere");
   const LinearModel lm(hull, nullptr, 0.0);
   EXPECT_EQ(lm.method(), Method::kConstantEstimate);
   const buoyancy::LinearModel ref(hull, 0.0);

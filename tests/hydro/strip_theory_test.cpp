@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "core/error.h"
 #include "hydro/hull_sections.h"
 #include "tests/support/csv.h"
@@ -25,7 +26,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;
 
 struct Wigley {
-  buoyancy::Hull hull = buoyancy::load_hull("wigley3");
+  buoyancy::Hull hull = config::load_hull("wigley3");
   HullStations hs = cut_stations(hull, 40, 20, kG);
   double L = 3.0;  // Journée's L (= L_pp = L_wl)
   double rho = hull.water_density_kg_m3;

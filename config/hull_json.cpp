@@ -1,0 +1,407 @@
+#include "config/hull_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "buoyancy/hull_generators.h"
+#include "buoyancy/hydrostatics.h"
+#include "buoyancy/mesh_io.h"
+#include "config/json_reader.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "ocean/constants.h"
+
+namespace seaway::config {
+
+using namespace buoyancy;
+using V3 = Eigen::Vector3d;
+
+namespace {
+
+V3 vec3(const ObjectReader& r, const std::string& key) {
+  const auto& a = r.array(key);
+  if (a.size() != 3) r.fail(key, "expected an array of 3 numbers");
+  V3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!a[i].is_number()) r.fail(key, "expected an array of 3 numbers");
+    v[i] = a[i].get<double>();
+    if (!std::isfinite(v[i])) r.fail(key, "must be finite");
+  }
+  return v;
+}
+
+double positive(const ObjectReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (!(v > 0.0)) r.fail(key, "must be positive, got " + std::to_string(v));
+  return v;
+}
+
+double non_negative(const ObjectReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (!(v >= 0.0)) r.fail(key, "must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+// a 6×6 matrix given as {"diagonal": [6]} or {"matrix": [[6]×6]} or directly as either array
+Eigen::Matrix<double, 6, 6> matrix6(const nlohmann::json& j, const std::string& where,
+                                    bool need_psd_diag) {
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  auto num = [&](const nlohmann::json& v) {
+    if (!v.is_number()) throw Error(where + ": expected numbers, got " + v.dump());
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw Error(where + ": must be finite");
+    return d;
+  };
+  if (!j.is_array() || (j.size() != 6))
+    throw Error(where + ": expected 6 numbers (diagonal) or 6 rows of 6 numbers");
+  if (j[0].is_array()) {
+    for (int r = 0; r < 6; ++r) {
+      if (!j[r].is_array() || j[r].size() != 6)
+        throw Error(where + ": row " + std::to_string(r + 1) + ": expected 6 numbers");
+      for (int c = 0; c < 6; ++c) M(r, c) = num(j[r][c]);
+    }
+  } else {
+    for (int i = 0; i < 6; ++i) M(i, i) = num(j[i]);
+  }
+  if (need_psd_diag)
+    for (int i = 0; i < 6; ++i)
+      if (M(i, i) < 0.0)
+        throw Error(where + ": diagonal term " + std::to_string(i + 1) + " must be >= 0");
+  return M;
+}
+
+TriMesh read_geometry(const nlohmann::json& j, const std::string& where,
+                      const std::filesystem::path& base, Hull& h) {
+  ObjectReader r(j, where);
+  const bool has_mesh = r.has("mesh"), has_gen = r.has("generator");
+  if (has_mesh == has_gen) r.fail("mesh", "give exactly one of 'mesh' (a file) and 'generator'");
+  TriMesh m;
+  if (has_mesh) {
+    std::filesystem::path p = r.string("mesh");
+    if (p.is_relative()) p = base / p;
+    h.mesh_file = p.string();
+    const double scale = positive(r, "scale", 1.0);
+    const V3 off = r.has("offset_m") ? vec3(r, "offset_m") : V3::Zero();
+    r.finish();
+    if (!std::filesystem::is_regular_file(p))
+      throw Error(where + ": mesh: no such file " + p.string());
+    try {
+      m = load_mesh_file(p);
+    } catch (const Error& e) {
+      throw Error(where + ": mesh: " + e.what());
+    }
+    transform_mesh(m, scale, off);
+  } else {
+    const std::string g = r.string("generator");
+    h.generator = g;
+    auto count = [&](const char* key, int fb) {
+      const int v = r.integer(key, fb);
+      if (v < 1 || v > 10000) r.fail(key, "must be in [1, 10000]");
+      return v;
+    };
+    try {
+      if (g == "wigley") {
+        WigleyParams p;
+        p.length_m = positive(r, "length_m", p.length_m);
+        p.beam_m = positive(r, "beam_m", p.beam_m);
+        p.draft_m = positive(r, "draft_m", p.draft_m);
+        p.depth_m = positive(r, "depth_m", 1.6 * p.draft_m);
+        p.a1 = r.number("a1", p.a1);
+        p.a2 = r.number("a2", p.a2);
+        p.a3 = r.number("a3", p.a3);
+        p.stations = count("stations", p.stations);
+        p.levels = count("levels", p.levels);
+        p.levels_above = count("levels_above", p.levels_above);
+        r.finish();
+        m = make_wigley(p);
+      } else if (g == "box") {
+        BoxParams p;
+        p.length_m = positive(r, "length_m", p.length_m);
+        p.beam_m = positive(r, "beam_m", p.beam_m);
+        p.depth_m = positive(r, "depth_m", p.depth_m);
+        p.nx = count("nx", p.nx);
+        p.ny = count("ny", p.ny);
+        p.nz = count("nz", p.nz);
+        r.finish();
+        m = make_box(p);
+      } else if (g == "cylinder") {
+        CylinderParams p;
+        p.radius_m = positive(r, "radius_m", p.radius_m);
+        p.height_m = positive(r, "height_m", p.height_m);
+        p.segments = count("segments", p.segments);
+        p.levels = count("levels", p.levels);
+        p.rings = count("rings", p.rings);
+        r.finish();
+        m = make_cylinder(p);
+      } else if (g == "sphere") {
+        SphereParams p;
+        p.radius_m = positive(r, "radius_m", p.radius_m);
+        p.segments = count("segments", p.segments);
+        p.rings = count("rings", p.rings);
+        r.finish();
+        m = make_sphere(p);
+      } else if (g == "hemisphere") {
+        HemisphereParams p;
+        p.radius_m = positive(r, "radius_m", p.radius_m);
+        p.deck_above_m = non_negative(r, "deck_above_m", p.deck_above_m);
+        p.segments = count("segments", p.segments);
+        p.rings = count("rings", p.rings);
+        p.rings_above = count("rings_above", p.rings_above);
+        r.finish();
+        m = make_hemisphere(p);
+      } else {
+        r.fail("generator",
+               "unknown generator '" + g + "' (wigley, box, cylinder, sphere, hemisphere)");
+      }
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      if (msg.rfind(where, 0) == 0) throw;
+      throw Error(where + ": " + msg.substr(msg.find(": ") + 2));
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+Hull read_hull(const nlohmann::json& j, const std::string& where,
+               const std::filesystem::path& base_dir) {
+  ObjectReader r(j, where);
+  Hull h;
+  h.source = where;
+  h.name = r.has("name") ? r.string("name") : std::filesystem::path(where).stem().string();
+  h.description = r.has("description") ? r.string("description") : "";
+  if (!r.has("geometry")) r.fail("geometry", "missing (a mesh file or a generator)");
+  h.mesh_H = read_geometry(j.at("geometry"), where + ": geometry", base_dir, h);
+  MeshReport rep = validate_mesh(h.mesh_H, where + ": geometry");
+  h.warnings = rep.warnings;
+  if (r.has("visual_mesh")) {
+    std::filesystem::path p = r.string("visual_mesh");
+    if (p.is_relative()) p = base_dir / p;
+    if (!std::filesystem::is_regular_file(p)) r.fail("visual_mesh", "no such file " + p.string());
+    h.visual_mesh_file = p.string();
+  }
+  h.water_density_kg_m3 = positive(r, "water_density_kg_m3", ocean::kSeaWaterDensity);
+  const double g = ocean::kGravity;
+  const VolumeProps vp = volume_props(h.mesh_H);
+  const V3 ext = vp.max_m - vp.min_m;
+
+  // mass: exactly one of mass_kg and float_at_draft_m
+  const bool has_mass = r.has("mass_kg"), has_draft = r.has("float_at_draft_m");
+  if (has_mass == has_draft)
+    r.fail("mass_kg", "give exactly one of 'mass_kg' and 'float_at_draft_m'");
+  std::optional<Hydrostatics> level;
+  if (has_mass) {
+    h.mass_kg = positive(r, "mass_kg", 0.0);
+    if (h.mass_kg >= h.water_density_kg_m3 * vp.volume_m3)
+      r.fail("mass_kg", "exceeds the displacement of the whole hull (" +
+                            std::to_string(h.water_density_kg_m3 * vp.volume_m3) +
+                            " kg): it would sink");
+  } else {
+    const double T = positive(r, "float_at_draft_m", 0.0);
+    if (T >= vp.max_m.z() || T <= vp.min_m.z())
+      r.fail("float_at_draft_m", "must lie between the keel and the deck (" +
+                                     std::to_string(vp.min_m.z()) + " to " +
+                                     std::to_string(vp.max_m.z()) + " m)");
+    h.design_draft_m = T;
+    level =
+        compute_hydrostatics(h.mesh_H, {T, 0.0, 0.0}, h.water_density_kg_m3, g, 0.0, V3::Zero());
+    h.mass_kg = level->displacement_kg;
+  }
+  // centre of gravity: cg_m [x, y, z] or kg_m (z only; x, y from B at the design draft or 0)
+  if (r.has("cg_m") && r.has("kg_m")) r.fail("kg_m", "give only one of 'cg_m' and 'kg_m'");
+  if (r.has("cg_m")) {
+    h.cg_H = vec3(r, "cg_m");
+  } else {
+    // x, y under B at the level floating draft, so the hull floats level by default
+    const double kg = r.number("kg_m", vp.centroid_m.z());
+    if (!level) {
+      EquilibriumOptions eo;
+      eo.free_heel = eo.free_trim = false;
+      try {
+        level = solve_equilibrium(h.mesh_H, h.mass_kg, V3::Zero(), h.water_density_kg_m3, g, eo)
+                    .hydrostatics;
+      } catch (const Error& e) {
+        r.fail("mass_kg", std::string("cannot float the hull level: ") + e.what());
+      }
+    }
+    h.cg_H = V3(level->cb_H.x(), level->cb_H.y(), kg);
+  }
+  // radii of gyration: defaults 0.35 B (roll), 0.25 L (pitch, yaw) — rules of thumb for
+  // ships (e.g. Journée & Massie 2001, Offshore Hydromechanics, ch. 6)
+  if (r.has("gyradii_m")) {
+    h.gyradius_m = vec3(r, "gyradii_m");
+    for (int i = 0; i < 3; ++i)
+      if (!(h.gyradius_m[i] > 0.0)) r.fail("gyradii_m", "every radius must be positive");
+  } else {
+    h.gyradius_m = V3(0.35 * ext.y(), 0.25 * ext.x(), 0.25 * ext.x());
+  }
+  if (r.has("added_mass")) h.added_mass = matrix6(j.at("added_mass"), where + ": added_mass", true);
+  if (r.has("damping")) {
+    ObjectReader d(j.at("damping"), where + ": damping");
+    if (d.has("linear"))
+      h.linear_damping = matrix6(j.at("damping").at("linear"), d.where() + ": linear", true);
+    if (d.has("quadratic")) {
+      const auto& q = d.array("quadratic");
+      if (q.size() != 6) d.fail("quadratic", "expected 6 numbers (the diagonal)");
+      for (int i = 0; i < 6; ++i) {
+        if (!q[i].is_number() || !std::isfinite(q[i].get<double>()) || q[i].get<double>() < 0.0)
+          d.fail("quadratic", "expected 6 finite numbers >= 0");
+        h.quadratic_damping[i] = q[i].get<double>();
+      }
+    }
+    d.finish();
+  }
+  if (r.has("panel_drag")) {
+    ObjectReader d(j.at("panel_drag"), where + ": panel_drag");
+    auto& c = h.drag;
+    c.linear_pressure_pa_s_m = non_negative(d, "linear_pressure_pa_s_m", c.linear_pressure_pa_s_m);
+    c.cd_pressure = non_negative(d, "cd_pressure", c.cd_pressure);
+    c.cd_suction = non_negative(d, "cd_suction", c.cd_suction);
+    c.skin_friction = d.boolean("skin_friction", c.skin_friction);
+    c.form_factor = non_negative(d, "form_factor", c.form_factor);
+    c.kinematic_viscosity_m2_s =
+        positive(d, "kinematic_viscosity_m2_s", c.kinematic_viscosity_m2_s);
+    d.finish();
+  }
+  if (r.has("actuators")) {
+    const auto& arr = r.array("actuators");
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      ObjectReader a(arr[i], where + ": actuators[" + std::to_string(i) + "]");
+      const std::string type = a.string("type");
+      if (type == "propeller") {
+        PropellerSpec p;
+        p.position_m = vec3(a, "position_m");
+        p.diameter_m = positive(a, "diameter_m", 0.0);
+        p.pitch_ratio = positive(a, "pitch_ratio", p.pitch_ratio);
+        p.blade_area_ratio = positive(a, "blade_area_ratio", p.blade_area_ratio);
+        p.blades = a.integer("blades", p.blades);
+        if (p.blades < 2 || p.blades > 7) a.fail("blades", "must be in [2, 7] (B-series)");
+        p.max_rpm = positive(a, "max_rpm", 0.0);
+        p.rpm_rate = non_negative(a, "rpm_rate", p.rpm_rate);
+        p.wake_fraction = non_negative(a, "wake_fraction", p.wake_fraction);
+        p.thrust_deduction = non_negative(a, "thrust_deduction", p.thrust_deduction);
+        if (p.wake_fraction >= 1.0) a.fail("wake_fraction", "must be < 1");
+        if (p.thrust_deduction >= 1.0) a.fail("thrust_deduction", "must be < 1");
+        p.controllable_pitch = a.boolean("controllable_pitch", false);
+        if (!p.controllable_pitch && (a.has("pitch_range") || a.has("pitch_rate_per_s")))
+          a.fail(a.has("pitch_range") ? "pitch_range" : "pitch_rate_per_s",
+                 "only for a controllable-pitch propeller (\"controllable_pitch\": true)");
+        if (a.has("pitch_range")) {
+          const auto& pr = a.array("pitch_range");
+          if (pr.size() != 2 || !pr[0].is_number() || !pr[1].is_number())
+            a.fail("pitch_range", "expected [min, max] P/D");
+          p.min_pitch_ratio = pr[0].get<double>();
+          p.max_pitch_ratio = pr[1].get<double>();
+          // the B-series fit covers 0.5 <= P/D <= 1.4 (engine/propeller.h): no zero or
+          // astern pitch
+          if (!(p.min_pitch_ratio >= 0.5 && p.max_pitch_ratio <= 1.4 &&
+                p.min_pitch_ratio < p.max_pitch_ratio))
+            a.fail("pitch_range", "must satisfy 0.5 <= min < max <= 1.4 (the B-series range)");
+        }
+        p.pitch_rate_per_s = positive(a, "pitch_rate_per_s", p.pitch_rate_per_s);
+        if (p.controllable_pitch &&
+            !(p.pitch_ratio >= p.min_pitch_ratio && p.pitch_ratio <= p.max_pitch_ratio))
+          a.fail("pitch_ratio", "the initial P/D must lie in pitch_range");
+        a.finish();
+        h.propellers.push_back(p);
+      } else if (type == "rudder") {
+        RudderSpec d;
+        d.position_m = vec3(a, "position_m");
+        d.area_m2 = positive(a, "area_m2", 0.0);
+        d.span_m = positive(a, "span_m", 0.0);
+        d.max_angle_rad = ocean::deg_to_rad(positive(a, "max_angle_deg", 35.0));
+        d.rate_rad_s = ocean::deg_to_rad(positive(a, "rate_deg_s", 65.0 / 28.0));
+        d.stall_angle_rad = ocean::deg_to_rad(positive(a, "stall_angle_deg", 35.0));
+        a.finish();
+        h.rudders.push_back(d);
+      } else {
+        a.fail("type", "unknown actuator type '" + type + "' (propeller, rudder)");
+      }
+    }
+  }
+  // "hydrodynamics": the hull's hydrodynamic database (docs/formats.md); resolved later by
+  // config/hydro/loader.h — only parsed here
+  if (r.has("hydrodynamics")) {
+    const auto& hj = j.at("hydrodynamics");
+    ObjectReader d(hj, where + ": hydrodynamics");
+    auto& hs = h.hydrodynamics;
+    using K = HydrodynamicsSpec::Kind;
+    int kinds = 0;
+    for (const auto& [key, kind] : {std::pair{"wamit", K::kWamit},
+                                    {"capytaine", K::kCapytaine},
+                                    {"bemio", K::kBemio},
+                                    {"strip_theory", K::kStripTheory}}) {
+      if (!d.has(key)) continue;
+      ++kinds;
+      hs.kind = kind;
+      if (kind == K::kStripTheory) {
+        if (!hj.at(key).is_object()) d.fail(key, "expected an object of settings");
+        hs.strip_theory_json = hj.at(key).dump();
+        (void)d.has(key);
+      } else {
+        std::filesystem::path p = d.string(key);
+        if (p.is_relative()) p = base_dir / p;
+        if (!std::filesystem::is_regular_file(p)) d.fail(key, "no such file " + p.string());
+        hs.file = p.string();
+      }
+    }
+    if (kinds != 1)
+      d.fail("wamit", "give exactly one of 'wamit', 'capytaine', 'bemio', 'strip_theory'");
+    if (d.has("ulen")) {
+      if (hs.kind != K::kWamit) d.fail("ulen", "only for 'wamit'");
+      hs.ulen_m = positive(d, "ulen", 1.0);
+    }
+    if (d.has("reference_point_m")) hs.reference_point_H = vec3(d, "reference_point_m");
+    if (d.has("body")) {
+      if (hs.kind != K::kBemio) d.fail("body", "only for 'bemio'");
+      hs.body = d.integer("body", 1);
+      if (hs.body < 1) d.fail("body", "must be >= 1");
+    }
+    d.finish();
+  }
+  // "dis_entity_type": what a DIS receiver is told this hull is (net/, docs/interop.md)
+  if (r.has("dis_entity_type")) {
+    const auto& a = r.array("dis_entity_type");
+    if (a.size() < 2 || a.size() > 4)
+      r.fail("dis_entity_type", "expected [country, category, subcategory, specific] (2 to 4)");
+    const int limit[] = {65535, 255, 255, 255};
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_number_integer() || a[i].get<long long>() < 0 ||
+          a[i].get<long long>() > limit[i])
+        r.fail("dis_entity_type", "entry " + std::to_string(i) + " must be a whole number in [0, " +
+                                      std::to_string(limit[i]) + "]");
+      h.dis_entity_type.push_back(a[i].get<int>());
+    }
+  }
+  r.finish();
+  return h;
+}
+
+Hull load_hull(const std::string& name_or_path) {
+  std::filesystem::path p = name_or_path;
+  const bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".json";
+  if (!is_path) {
+    p = asset_dir() / "hulls" / (name_or_path + ".json");
+    if (!std::filesystem::exists(p)) {
+      std::string list;
+      for (const auto& n : bundled_hulls()) list += (list.empty() ? "" : ", ") + n;
+      throw Error("hull '" + name_or_path + "': no bundled hull of that name (bundled: " + list +
+                  "; or give a path to a .json file)");
+    }
+  }
+  if (!std::filesystem::is_regular_file(p)) throw Error(p.string() + ": no such hull file");
+  const std::string where = p.string();
+  nlohmann::json j;
+  try {
+    j = config::parse_json(read_file(p), where);
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number overflowing a double
+    throw Error(where + ": invalid JSON: " + e.what());
+  }
+  Hull h = read_hull(j, where, p.parent_path());
+  if (!is_path) h.name = name_or_path;
+  return h;
+}
+
+}  // namespace seaway::config
