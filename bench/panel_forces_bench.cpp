@@ -84,6 +84,7 @@ void PanelForces_stage(benchmark::State& st, int stage) {
   for (auto _ : st) {
     if (stage == 0) sample_waves(*s.model, *s.state, s.field, t, s.pose, o);
     if (stage == 1) clip_panels(*s.model, *s.state);
+    s.state->integrals_fresh = false;  // integrate again (stage 3 keeps its result per sample)
     if (stage == 2)
       benchmark::DoNotOptimize(
           integrate_panels(*s.model, *s.state, s.field, t, s.pose, s.twist, o));

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "buoyancy/damping.h"
-#include "buoyancy/wave_kinematics.h"
 #include "core/error.h"
 
 namespace seaway::buoyancy {
@@ -28,118 +27,22 @@ PanelModel::PanelModel(const Hull& h) : hull(&h) {
 
 PanelState::PanelState(const PanelModel& m) {
   const std::size_t nv = m.vertices_B.size();
-  x.resize(nv);
-  y.resize(nv);
-  z.resize(nv);
-  eta.resize(nv);
-  depth.resize(nv);
-  p.resize(nv);
+  for (auto* v : {&x, &y, &z, &eta, &depth, &p, &qx, &qy, &qz, &qeta, &qp, &qu, &qv, &qw})
+    v->resize(nv);
   u.resize(nv);
   u_B.resize(nv);
   r_W.resize(nv);
   wet.resize(nv);
-  wet_index.resize(nv);
-  for (auto* v : {&wx, &wy}) v->resize(nv);
-  for (auto* v : {&wzs, &wdyn, &wux, &wuy, &wuz}) v->resize(nv);
+  maybe.resize(nv);
+  order.resize(nv);
   pieces.resize(2 * m.triangles.size());
   clipped.resize(2 * m.triangles.size());
 }
 
-namespace {
-// True when the cached tables are those of field. The tables are compared, not only the
-// address: a new field may reuse an old one's storage (a field rebuilt in a loop). O(components)
-// per step; goes when ocean/ owns the kinematics tables (issue 13, item 2).
-bool bound_to(const PanelState& s, const ocean::WaveField& f) {
-  if (s.field != &f || f.components().size() != s.k.size() || f.depth_m() != s.depth_m)
-    return false;
-  const auto& cs = f.components();
-  for (std::size_t i = 0; i < cs.size(); ++i)
-    if (cs[i].amplitude_m != s.amp[i] || cs[i].omega_rad_s != s.omega[i] ||
-        cs[i].phase_rad != s.phase[i] || cs[i].k_rad_m != s.k[i] || cs[i].direction_rad != s.dir[i])
-      return false;
-  return true;
-}
-}  // namespace
-
-void PanelState::bind(const ocean::WaveField& f) {
-  field = &f;
-  const auto& cs = f.components();
-  const std::size_t n = cs.size();
-  for (auto* v : {&kx, &ky, &k, &omega, &phase, &amp, &dir, &cosh_kh_inv, &sinh_kh_inv})
-    v->assign(n, 0.0);
-  for (auto* v : {&a_f, &k_f, &awx_f, &awy_f, &aw_f}) v->assign(n, 0.0f);
-  const double h = f.depth_m();
-  depth_m = h;
-  for (std::size_t i = 0; i < n; ++i) {
-    kx[i] = cs[i].kx();
-    ky[i] = cs[i].ky();
-    k[i] = cs[i].k_rad_m;
-    omega[i] = cs[i].omega_rad_s;
-    phase[i] = cs[i].phase_rad;
-    amp[i] = cs[i].amplitude_m;
-    dir[i] = cs[i].direction_rad;
-    a_f[i] = float(amp[i]);
-    k_f[i] = float(k[i]);
-    aw_f[i] = float(amp[i] * omega[i]);
-    awx_f[i] = float(amp[i] * omega[i] * std::sin(dir[i]));
-    awy_f[i] = float(amp[i] * omega[i] * std::cos(dir[i]));
-    if (!f.deep()) {
-      cosh_kh_inv[i] = 1.0 / std::cosh(std::min(k[i] * h, 700.0));
-      sinh_kh_inv[i] = 1.0 / std::sinh(std::min(k[i] * h, 700.0));
-    }
-  }
-}
-
-namespace {
-
-// Incident pressure p and orbital velocity u at one point (linear, non-Gerstner field).
-// Deep water: p = ρg[Σ a e^{kz'} cos ψ − z], u = Σ a ω e^{kz'} (cos ψ d, sin ψ), z' = z − η.
-// Finite depth: Z_p = cosh(k(z'+h))/cosh(kh), Z_u = cosh(k(z'+h))/sinh(kh),
-// Z_w = sinh(k(z'+h))/sinh(kh), z' = h(z − η)/(h + η) (Dean & Dalrymple 1991 ch. 3–4;
-// Wheeler 1970). Above the surface z' = 0 (the surface value), and p is not used.
-// r: the field's ramp factor at t (WaveField::ramp), scaling the wave part
-void point_kinematics(const PanelState& s, bool deep, double h, double rho_g, double r, double t,
-                      double x, double y, double z, double eta, bool want_p, double& p, V3& u) {
-  double zs = deep ? z - eta : h * (z - eta) / (h + eta);
-  zs = std::min(zs, 0.0);
-  if (!deep) zs = std::max(zs, -h);
-  const std::size_t n = s.k.size();
-  double dyn = 0.0, ux = 0.0, uy = 0.0, uz = 0.0;
-  if (deep) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double psi = s.kx[i] * x + s.ky[i] * y - s.omega[i] * t + s.phase[i];
-      const double c = std::cos(psi), sn = std::sin(psi);
-      const double e = zs < 0.0 ? std::exp(s.k[i] * zs) : 1.0;
-      const double ae = s.amp[i] * e;
-      dyn += ae * c;
-      const double awc = ae * s.omega[i] * c / s.k[i];  // a ω e cos ψ / k: times (kx, ky) = d k
-      ux += awc * s.kx[i];
-      uy += awc * s.ky[i];
-      uz += ae * s.omega[i] * sn;
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double psi = s.kx[i] * x + s.ky[i] * y - s.omega[i] * t + s.phase[i];
-      const double c = std::cos(psi), sn = std::sin(psi);
-      const double kz = std::min(s.k[i] * (zs + h), 700.0);
-      const double ch = std::cosh(kz), sh = std::sinh(kz);
-      dyn += s.amp[i] * ch * s.cosh_kh_inv[i] * c;
-      const double aw = s.amp[i] * s.omega[i] * s.sinh_kh_inv[i];
-      const double awc = aw * ch * c / s.k[i];
-      ux += awc * s.kx[i];
-      uy += awc * s.ky[i];
-      uz += aw * sh * sn;
-    }
-  }
-  p = want_p ? rho_g * (r * dyn - z) : 0.0;
-  u = r * V3(ux, uy, uz);
-}
-
-}  // namespace
-
 void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& field, double t,
                   const Pose& pose, const PanelOptions& opts) {
-  if (!bound_to(s, field)) s.bind(field);
+  s.field = &field;
+  s.integrals_fresh = false;
   const std::size_t nv = m.vertices_B.size();
   for (std::size_t i = 0; i < nv; ++i) {
     s.r_W[i] = pose.R_WB * m.vertices_B[i];
@@ -148,10 +51,63 @@ void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& fi
     s.y[i] = w.y();
     s.z[i] = w.z();
   }
+  const double rho = field.options().density_kg_m3, g = field.options().gravity_m_s2;
+  const bool incident = opts.pressure == PressureModel::kIncident;
+  const bool need_u = opts.panel_drag;
+  const bool sub = incident || need_u;
+  // A vertex can be wet only if one of its triangles reaches below the highest crest: η ≤ r Σa
+  // (padded for the float kernel's rounding). Those vertices get η, pressure and velocity in
+  // the one query, the others η only; the query's points are ordered "can be wet" first.
+  std::size_t nm = 0;
+  if (sub) {
+    const double cap = field.ramp(t) * field.max_crest_m() * (1.0 + 1e-4) + 1e-6;
+    std::fill(s.maybe.begin(), s.maybe.end(), std::uint8_t{0});
+    for (const auto& tr : m.triangles)
+      if (std::min({s.z[tr[0]], s.z[tr[1]], s.z[tr[2]]}) < cap)
+        s.maybe[tr[0]] = s.maybe[tr[1]] = s.maybe[tr[2]] = 1;
+    for (std::size_t i = 0; i < nv; ++i)
+      if (s.maybe[i]) s.order[nm++] = std::uint32_t(i);
+    std::size_t k = nm;
+    for (std::size_t i = 0; i < nv; ++i)
+      if (!s.maybe[i]) s.order[k++] = std::uint32_t(i);
+  } else {
+    for (std::size_t i = 0; i < nv; ++i) s.order[i] = std::uint32_t(i);
+  }
+  for (std::size_t j = 0; j < nv; ++j) {
+    const std::uint32_t i = s.order[j];
+    s.qx[j] = s.x[i];
+    s.qy[j] = s.y[i];
+    s.qz[j] = s.z[i];
+  }
   ocean::BatchOptions bo;
   bo.parallel = false;
-  field.sample_elevation(s.x, s.y, t, s.eta, bo);
-  for (std::size_t i = 0; i < nv; ++i) {
+  bo.simd = opts.fast_kinematics;
+  ocean::KinematicsBatch q;
+  q.x = s.qx.data();
+  q.y = s.qy.data();
+  q.z = s.qz.data();
+  q.eta = s.qeta.data();
+  if (nm > 0) {  // the vertices that can be wet: η, p, u in one pass
+    q.n = nm;
+    if (incident) q.p = s.qp.data();
+    if (need_u) {
+      q.u = s.qu.data();
+      q.v = s.qv.data();
+      q.w = s.qw.data();
+    }
+    field.kinematics(q, t, bo);
+  }
+  if (nm < nv) {  // the rest: η only
+    ocean::KinematicsBatch r;
+    r.n = nv - nm;
+    r.x = q.x + nm;
+    r.y = q.y + nm;
+    r.eta = q.eta + nm;
+    field.kinematics(r, t, bo);
+  }
+  for (std::size_t j = 0; j < nv; ++j) {
+    const std::uint32_t i = s.order[j];
+    s.eta[i] = s.qeta[j];
     s.depth[i] = s.eta[i] - s.z[i];
     s.wet[i] = 0;
   }
@@ -159,61 +115,30 @@ void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& fi
     if (s.depth[tr[0]] > 0.0 || s.depth[tr[1]] > 0.0 || s.depth[tr[2]] > 0.0)
       s.wet[tr[0]] = s.wet[tr[1]] = s.wet[tr[2]] = 1;
   }
-  const double rho = field.options().density_kg_m3, g = field.options().gravity_m_s2;
-  const bool incident = opts.pressure == PressureModel::kIncident;
-  const bool need_u = opts.panel_drag;
-  const bool gerstner = field.options().gerstner_steepness > 0.0;
-  if (field.deep() && !gerstner && (incident || need_u) && opts.fast_kinematics) {
-    // fast path: the wet vertices compacted, one vectorised pass over the components
-    std::size_t nw = 0;
-    for (std::size_t i = 0; i < nv; ++i) {
-      s.p[i] = 0.0;
-      s.u[i].setZero();
-      if (!s.wet[i]) continue;
-      s.wet_index[nw] = std::uint32_t(i);
-      s.wx[nw] = s.x[i];
-      s.wy[nw] = s.y[i];
-      s.wzs[nw] = float(std::min(s.z[i] - s.eta[i], 0.0));  // Wheeler, deep water: z' = z − η
-      ++nw;
-    }
-    const DeepKinematicsTables tab{s.k.size(),     s.kx.data(),  s.ky.data(),  s.omega.data(),
-                                   s.phase.data(), s.a_f.data(), s.k_f.data(), s.awx_f.data(),
-                                   s.awy_f.data(), s.aw_f.data()};
-    deep_kinematics(tab, nw, s.wx.data(), s.wy.data(), s.wzs.data(), t, s.wdyn.data(), s.wux.data(),
-                    s.wuy.data(), s.wuz.data());
-    const double r = field.ramp(t);  // smooth start of the field (1 without a ramp)
-    for (std::size_t j = 0; j < nw; ++j) {
-      const std::uint32_t i = s.wet_index[j];
-      s.u[i] = r * V3(s.wux[j], s.wuy[j], s.wuz[j]);
-      if (s.depth[i] > 0.0)
-        s.p[i] = incident ? std::max(rho * g * (r * double(s.wdyn[j]) - s.z[i]), 0.0)
-                          : rho * g * s.depth[i];
-    }
-    return;
-  }
-  for (std::size_t i = 0; i < nv; ++i) {
+  const Eigen::Matrix3d Rt = pose.R_WB.transpose();
+  for (std::size_t j = 0; j < nv; ++j) {
+    const std::uint32_t i = s.order[j];
     s.p[i] = 0.0;
     s.u[i].setZero();
+    s.u_B[i].setZero();
     if (!s.wet[i]) continue;
-    const bool sub = s.depth[i] > 0.0;
-    if (!incident && !need_u) {
-      s.p[i] = sub ? rho * g * s.depth[i] : 0.0;  // p = ρ g (η − z)
+    const bool submerged = s.depth[i] > 0.0;
+    if (!sub) {  // p = ρ g (η − z), hydrostatic to the local surface
+      if (submerged) s.p[i] = rho * g * s.depth[i];
       continue;
     }
-    if (gerstner) {  // the field's scalar queries invert the Gerstner displacement
-      const V3 q(s.x[i], s.y[i], s.z[i]);
-      if (incident && sub) s.p[i] = field.pressure(q, t);
-      if (need_u) s.u[i] = field.velocity(q, t);
-    } else {
-      point_kinematics(s, field.deep(), field.depth_m(), rho * g, field.ramp(t), t, s.x[i], s.y[i],
-                       s.z[i], s.eta[i], incident && sub, s.p[i], s.u[i]);
+    SEAWAY_CHECK(j < nm, "a wet vertex above the highest crest");
+    if (need_u) {
+      s.u[i] = V3(s.qu[j], s.qv[j], s.qw[j]);
+      s.u_B[i] = Rt * s.u[i];
     }
-    if (!incident) s.p[i] = sub ? rho * g * s.depth[i] : 0.0;
-    if (sub) s.p[i] = std::max(s.p[i], 0.0);  // no tension in the water
+    if (submerged)  // no tension in the water
+      s.p[i] = incident ? std::max(s.qp[j], 0.0) : rho * g * s.depth[i];
   }
 }
 
 void clip_panels(const PanelModel& m, PanelState& s) {
+  s.integrals_fresh = false;
   std::size_t n = 0, nc = 0;
   std::array<ClipTriangle, 2> out;
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
@@ -285,17 +210,33 @@ inline void load_piece(const PanelModel& m, const PanelState& s, const PanelStat
 
 }  // namespace
 
+namespace {
+
 // Integrated in body axes (the hull's triangles, normals, areas and centroids are constant
 // there). Local accumulators (kept in registers), summed in piece order: deterministic.
-PressureIntegral integrate_pressure(const PanelModel& m, const PanelState& s, const Pose& pose) {
-  PressureIntegral r;
+template <bool kDrag>
+PieceIntegrals integrate(const PanelModel& m, const PanelState& s, double rho, const Pose& pose,
+                         const Twist& tw) {
+  PieceIntegrals out;
+  const Hull& hull = *m.hull;
   const V3 ez_B = pose.R_WB.row(2).transpose();  // world up in body axes
   V3 Fp = V3::Zero(), Mp = V3::Zero();
+  V3 Fd = V3::Zero(), Md = V3::Zero(), Ff = V3::Zero(), Mf = V3::Zero();
   double wet_area = 0.0, volume = 0.0;
+  // hull speed through the water for the friction Reynolds number Re = U L / ν (ITTC-57)
+  double cf = 0.0;
+  if (kDrag && hull.drag.skin_friction) {
+    const double U = tw.v_WB.norm();
+    cf = ittc57_friction_coefficient(U * m.waterline_length_m / hull.drag.kinematic_viscosity_m2_s);
+  }
+  const Eigen::Matrix3d& R = pose.R_WB;
+  const V3 v_B = R.transpose() * tw.v_WB, w_B = R.transpose() * tw.w_WB;
   constexpr double kThird = 1.0 / 3.0, kTwelfth = 1.0 / 12.0;
   PieceGeometry g;
+  V3 uq[3];
   for (std::size_t k = 0; k < s.n_pieces; ++k) {
-    load_piece(m, s, s.pieces[k], g, nullptr);
+    const auto& pc = s.pieces[k];
+    load_piece(m, s, pc, g, kDrag ? uq : nullptr);
     if (!(g.A > 0.0)) continue;
     wet_area += g.A;
     // volume below the (piecewise-linear) surface: ∇ = ∫ (z − η) n_z dA, z − η = −depth
@@ -307,47 +248,36 @@ PressureIntegral integrate_pressure(const PanelModel& m, const PanelState& s, co
         ((3.0 * sp) * g.rc + g.pv[0] * g.q[0] + g.pv[1] * g.q[1] + g.pv[2] * g.q[2]) * kTwelfth;
     Fp -= g.an * (sp * kThird);
     Mp -= S.cross(g.an);
+    if constexpr (kDrag) {
+      const V3 uw = (uq[0] + uq[1] + uq[2]) * kThird;
+      const V3 vrel = v_B + w_B.cross(g.rc) - uw;
+      // a piece of a planar triangle has the triangle's unit normal
+      const V3& n = m.normal_B[pc.tri];
+      V3 fp, ff;
+      panel_drag(hull.drag, rho, cf, g.A, n, vrel, fp, ff);
+      Fd += fp;
+      Md += g.rc.cross(fp);
+      Ff += ff;
+      Mf += g.rc.cross(ff);
+    }
   }
-  r.wrench = {Fp, Mp};
-  r.wetted_area_m2 = wet_area;
-  r.submerged_volume_m3 = volume;
-  r.pieces = s.n_pieces;
-  return r;
+  out.pressure.wrench = {Fp, Mp};
+  out.pressure.wetted_area_m2 = wet_area;
+  out.pressure.submerged_volume_m3 = volume;
+  out.pressure.pieces = s.n_pieces;
+  out.drag = {{Fd, Md}, {Ff, Mf}};
+  return out;
 }
 
-DragIntegral integrate_drag(const PanelModel& m, PanelState& s, double rho, const Pose& pose,
-                            const Twist& tw) {
-  const Hull& hull = *m.hull;
-  // hull speed through the water for the friction Reynolds number Re = U L / ν (ITTC-57)
-  double cf = 0.0;
-  if (hull.drag.skin_friction) {
-    const double U = tw.v_WB.norm();
-    cf = ittc57_friction_coefficient(U * m.waterline_length_m / hull.drag.kinematic_viscosity_m2_s);
-  }
-  const Eigen::Matrix3d& R = pose.R_WB;
-  const V3 v_B = R.transpose() * tw.v_WB, w_B = R.transpose() * tw.w_WB;
-  for (std::size_t i = 0; i < s.u.size(); ++i)
-    s.u_B[i] = s.wet[i] ? V3(R.transpose() * s.u[i]) : V3::Zero();
-  V3 Fd = V3::Zero(), Md = V3::Zero(), Ff = V3::Zero(), Mf = V3::Zero();
-  constexpr double kThird = 1.0 / 3.0;
-  PieceGeometry g;
-  V3 uq[3];
-  for (std::size_t k = 0; k < s.n_pieces; ++k) {
-    const auto& pc = s.pieces[k];
-    load_piece(m, s, pc, g, uq);
-    if (!(g.A > 0.0)) continue;
-    const V3 uw = (uq[0] + uq[1] + uq[2]) * kThird;
-    const V3 vrel = v_B + w_B.cross(g.rc) - uw;
-    // a piece of a planar triangle has the triangle's unit normal
-    const V3& n = m.normal_B[pc.tri];
-    V3 fp, ff;
-    panel_drag(hull.drag, rho, cf, g.A, n, vrel, fp, ff);
-    Fd += fp;
-    Md += g.rc.cross(fp);
-    Ff += ff;
-    Mf += g.rc.cross(ff);
-  }
-  return {{Fd, Md}, {Ff, Mf}};
+}  // namespace
+
+const PieceIntegrals& integrate_pieces(const PanelModel& m, PanelState& s, double rho,
+                                       const Pose& pose, const Twist& tw, bool drag) {
+  if (s.integrals_fresh && (s.integrals_drag || !drag)) return s.integrals;
+  s.integrals = drag ? integrate<true>(m, s, rho, pose, tw) : integrate<false>(m, s, rho, pose, tw);
+  s.integrals_fresh = true;
+  s.integrals_drag = drag;
+  return s.integrals;
 }
 
 BodyWrench hull_damping_wrench(const Hull& hull, const V3& v_B, const V3& w_B) {
@@ -363,15 +293,15 @@ PanelResult integrate_panels(const PanelModel& m, PanelState& s, const ocean::Wa
   (void)t;
   PanelResult r;
   const Eigen::Matrix3d& R = pose.R_WB;
-  const PressureIntegral pi = integrate_pressure(m, s, pose);
-  r.pressure = to_world(R, pi.wrench);
-  r.wetted_area_m2 = pi.wetted_area_m2;
-  r.submerged_volume_m3 = pi.submerged_volume_m3;
-  r.pieces = pi.pieces;
+  const PieceIntegrals& pi =
+      integrate_pieces(m, s, field.options().density_kg_m3, pose, tw, opts.panel_drag);
+  r.pressure = to_world(R, pi.pressure.wrench);
+  r.wetted_area_m2 = pi.pressure.wetted_area_m2;
+  r.submerged_volume_m3 = pi.pressure.submerged_volume_m3;
+  r.pieces = pi.pressure.pieces;
   if (opts.panel_drag) {
-    const DragIntegral d = integrate_drag(m, s, field.options().density_kg_m3, pose, tw);
-    r.pressure_drag = to_world(R, d.pressure_drag);
-    r.friction = to_world(R, d.friction);
+    r.pressure_drag = to_world(R, pi.drag.pressure_drag);
+    r.friction = to_world(R, pi.drag.friction);
   }
   if (opts.hull_damping)
     r.hull_damping =

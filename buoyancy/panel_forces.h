@@ -1,25 +1,26 @@
 #pragma once
 // Per-panel wave forces on a hull: (hull, pose, velocity, wave field, time) -> wrench about G.
 // Knows nothing of Bullet (DESIGN.md). A step runs named stages:
-//   1. sample_waves: vertices to the world; η at every vertex (WaveField::sample_elevation,
-//      serial); incident pressure and orbital velocity at the vertices of wet triangles;
+//   1. sample_waves: vertices to the world; one kinematics query of the wave field
+//      (ocean::WaveField::kinematics, ocean/wave_kinematics.h): η everywhere, and, in the same
+//      pass, incident pressure and orbital velocity at the vertices that can be wet (those of
+//      triangles reaching below the highest possible crest r(t) Σa);
 //   2. clip_panels: every triangle clipped against the surface through its vertex heights
 //      (buoyancy/clipping.h) into submerged pieces;
-//   3. integrate_panels: pressure on each piece, linear between its vertices (0 at surface
-//      crossings), integrated exactly as a force at its centre of pressure; damping terms
-//      (buoyancy/damping.h) at each piece's centroid; summed about G in a fixed order.
+//   3. integrate_pieces: one pass over the pieces: pressure, linear between its vertices (0 at
+//      surface crossings), integrated exactly as a force at its centre of pressure, and the
+//      damping terms (buoyancy/damping.h) at each piece's centroid; summed about G in a fixed
+//      order.
 //
-// Incident pressure (shared/reference/README.md, "Linear incident pressure"), deep water:
-//   p = ρ g [Σ a_i e^{k_i z'} cos ψ_i − z],  z' = z − η (Wheeler 1970 stretching),
-// finite depth with cosh(k(z' + h))/cosh(kh), z' = h (z − η)/(h + η). Linear (Airy) theory:
-// valid for small steepness; the hull does not disturb the waves (Froude–Krylov hypothesis —
-// diffraction and radiation are left to the hull's added mass and damping coefficients).
+// The wave formulas (incident pressure p = ρ g [Σ a_i Z_i(z') cos ψ_i − z] with Wheeler
+// stretching, orbital velocity) live in ocean/ only. Linear (Airy) theory: valid for small
+// steepness; the hull does not disturb the waves (Froude–Krylov hypothesis — diffraction and
+// radiation are left to the hull's added mass and damping coefficients).
 // PressureModel::kLocalHydrostatic instead uses p = ρ g (η − z), hydrostatic to the local
 // surface, as game engines do (e.g. Kerner 2015), for comparison.
 //
 // Model vs state: PanelModel is built once from a Hull; PanelState holds every buffer a step
-// uses, sized at construction, so evaluate() allocates nothing (binding a new WaveField to a
-// state sizes its component tables once).
+// uses, sized at construction, so a step allocates nothing.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -79,8 +80,8 @@ struct PanelOptions {
   PressureModel pressure = PressureModel::kIncident;
   bool panel_drag = true;    ///< pressure drag and skin friction per panel
   bool hull_damping = true;  ///< the hull's 6×6 linear + quadratic damping
-  /// Deep-water linear fields: vertex kinematics from the vectorised float kernel
-  /// (buoyancy/wave_kinematics.h, |error| ≲ 1e-6 Σa); false = double-precision std:: loop.
+  /// Vertex kinematics from the field's SIMD kernel (ocean/wave_kinematics.h, float,
+  /// |error| ≤ 1e-6 Σa); false = its double-precision scalar reference.
   bool fast_kinematics = true;
 };
 
@@ -109,29 +110,41 @@ struct PanelResult {
   std::size_t pieces = 0;            ///< submerged sub-triangles
 };
 
+/// Stage 3 of one sampled state: the pressure integral (hydrostatics + Froude–Krylov) over the
+/// submerged pieces, about G, body axes, with the wetted area, the submerged volume and the
+/// piece count; and the per-panel pressure drag and skin friction.
+struct PressureIntegral {
+  BodyWrench wrench;
+  double wetted_area_m2 = 0.0;
+  double submerged_volume_m3 = 0.0;
+  std::size_t pieces = 0;
+};
+struct DragIntegral {
+  BodyWrench pressure_drag, friction;
+};
+struct PieceIntegrals {
+  PressureIntegral pressure;
+  DragIntegral drag;  ///< zero unless computed with drag
+};
+
 /// Scratch and cached per-step data of one hull (the state side).
 struct PanelState {
   explicit PanelState(const PanelModel& model);
-  /// Caches the field's component tables (allocates; call outside the step loop). The engine
-  /// binds at every sea-state change (Data::bind_wave_field); sample_waves still compares the
-  /// tables each call and rebinds when they differ (until ocean/ owns the tables, issue 13).
-  void bind(const ocean::WaveField& field);
+  /// Records the field the state is used with (no tables: ocean/ owns them). Kept so that a
+  /// sea-state change has one place to tell the state (engine Data::bind_wave_field).
+  void bind(const ocean::WaveField& f) { field = &f; }
 
   const ocean::WaveField* field = nullptr;
-  double depth_m = 0.0;
-  // components (structure of arrays)
-  std::vector<double> kx, ky, k, omega, phase, amp, dir, cosh_kh_inv, sinh_kh_inv;
-  std::vector<float> a_f, k_f, awx_f, awy_f, aw_f;  ///< float tables of the fast kernel
-  // wet vertices, compacted for the fast deep-water kernel
-  std::vector<std::uint32_t> wet_index;
-  std::vector<double> wx, wy;
-  std::vector<float> wzs, wdyn, wux, wuy, wuz;
   // per vertex
   std::vector<double> x, y, z, eta, depth, p;
   std::vector<Eigen::Vector3d> u;    ///< orbital velocity at the vertex (surface value above it)
-  std::vector<Eigen::Vector3d> u_B;  ///< the same in body axes (stage 3, panel drag)
+  std::vector<Eigen::Vector3d> u_B;  ///< the same in body axes (0 at dry vertices)
   std::vector<std::uint8_t> wet;     ///< vertex belongs to a triangle with a submerged vertex
+  std::vector<std::uint8_t> maybe;   ///< vertex belongs to a triangle reaching below r Σa
   std::vector<Eigen::Vector3d> r_W;  ///< vertex position relative to G, world axes [m]
+  // the vertices of one kinematics query, compacted: the ones that can be wet first
+  std::vector<std::uint32_t> order;
+  std::vector<double> qx, qy, qz, qeta, qp, qu, qv, qw;
   // per piece
   /// A submerged piece: a whole triangle (clip < 0) or clipped[clip]. Kept small (8 bytes)
   /// because most wet triangles need no clipping.
@@ -142,6 +155,10 @@ struct PanelState {
   std::vector<Piece> pieces;
   std::vector<ClipTriangle> clipped;
   std::size_t n_pieces = 0;
+  // stage 3 of the current sample (integrate_pieces computes it once per sample)
+  PieceIntegrals integrals;
+  bool integrals_fresh = false;  ///< false after sample_waves / clip_panels
+  bool integrals_drag = false;   ///< integrals.drag computed
 };
 
 /// Stage 1: vertex positions, η, incident pressure and orbital velocity.
@@ -149,22 +166,14 @@ void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& fi
                   const Pose& pose, const PanelOptions& opts);
 /// Stage 2: submerged pieces of every triangle.
 void clip_panels(const PanelModel& m, PanelState& s);
-/// Stage 3a: the pressure integrated over the submerged pieces (hydrostatics + Froude–Krylov),
-/// about G, body axes; also the wetted area, the submerged volume and the piece count.
-struct PressureIntegral {
-  BodyWrench wrench;
-  double wetted_area_m2 = 0.0;
-  double submerged_volume_m3 = 0.0;
-  std::size_t pieces = 0;
-};
-PressureIntegral integrate_pressure(const PanelModel& m, const PanelState& s, const Pose& pose);
-/// Stage 3b: per-panel pressure drag and skin friction (buoyancy/damping.h) at each piece's
-/// centroid, about G, body axes (fills PanelState::u_B).
-struct DragIntegral {
-  BodyWrench pressure_drag, friction;
-};
-DragIntegral integrate_drag(const PanelModel& m, PanelState& s, double rho, const Pose& pose,
-                            const Twist& twist);
+/// Stage 3: one pass over the submerged pieces: the pressure integral, and with drag the
+/// per-panel pressure drag and skin friction (buoyancy/damping.h) at each piece's centroid
+/// (relative velocity of the piece through the orbital velocity of the water), about G, body
+/// axes. Computed once per sample (stages 1–2) and kept in s.integrals: a second call (another
+/// force element of the same substep, same pose and twist) returns the kept result, and
+/// computes again only for drag not computed the first time.
+const PieceIntegrals& integrate_pieces(const PanelModel& m, PanelState& s, double rho,
+                                       const Pose& pose, const Twist& twist, bool drag);
 /// The hull's 6×6 linear + quadratic damping (buoyancy/damping.h) at body velocities v_B, w_B.
 BodyWrench hull_damping_wrench(const Hull& hull, const Eigen::Vector3d& v_B,
                                const Eigen::Vector3d& w_B);

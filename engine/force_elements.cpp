@@ -10,8 +10,13 @@ using V3 = Eigen::Vector3d;
 
 void PressureElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
                                  BodyWrench& acc) const {
-  const buoyancy::PressureIntegral p =
-      buoyancy::integrate_pressure(in.vessel->panels, v.panel_state, in.pose);
+  // one pass over the pieces for this element and the panel drag element (when the vessel
+  // has one): buoyancy::integrate_pieces keeps the result for the second
+  const buoyancy::PressureIntegral& p =
+      buoyancy::integrate_pieces(in.vessel->panels, v.panel_state,
+                                 in.field->options().density_kg_m3, in.pose, in.twist,
+                                 in.vessel->panel_drag >= 0)
+          .pressure;
   v.last.hydro.pressure = buoyancy::to_world(in.pose.R_WB, p.wrench);
   v.last.hydro.wetted_area_m2 = p.wetted_area_m2;
   v.last.hydro.submerged_volume_m3 = p.submerged_volume_m3;
@@ -21,8 +26,10 @@ void PressureElement::add_wrench(const ForceInput& in, VesselData& v, ElementSta
 
 void PanelDragElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
                                   BodyWrench& acc) const {
-  const buoyancy::DragIntegral d = buoyancy::integrate_drag(
-      in.vessel->panels, v.panel_state, in.field->options().density_kg_m3, in.pose, in.twist);
+  const buoyancy::DragIntegral& d =
+      buoyancy::integrate_pieces(in.vessel->panels, v.panel_state,
+                                 in.field->options().density_kg_m3, in.pose, in.twist, true)
+          .drag;
   v.last.hydro.pressure_drag = buoyancy::to_world(in.pose.R_WB, d.pressure_drag);
   v.last.hydro.friction = buoyancy::to_world(in.pose.R_WB, d.friction);
   if (pressure_drag_)

@@ -7,7 +7,8 @@
 namespace seaway::engine {
 
 /// Hydrostatics + Froude–Krylov: the incident (or local hydrostatic) pressure integrated over
-/// the submerged pieces of stage 2 (buoyancy::integrate_pressure).
+/// the submerged pieces of stage 2 (buoyancy::integrate_pieces, one pass shared with the
+/// panel drag element).
 class PressureElement final : public ForceElement {
  public:
   const char* name() const override { return "pressure"; }
@@ -15,7 +16,7 @@ class PressureElement final : public ForceElement {
                   BodyWrench& acc) const override;
 };
 
-/// Per-panel pressure drag and ITTC-57 skin friction (buoyancy::integrate_drag).
+/// Per-panel pressure drag and ITTC-57 skin friction (buoyancy::integrate_pieces).
 class PanelDragElement final : public ForceElement {
  public:
   /// pressure_drag false: skin friction only (a hull with a hydrodynamic database, whose

@@ -1,7 +1,6 @@
 #include "ocean/wave_field.h"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -36,9 +35,9 @@ std::string num(double v) {
 
 // Portable double-precision reference of the kernel sums (also the non-AVX2 fallback).
 template <int NC, int NS>
-void wave_sums_scalar(const detail::KernelView& k, const double* x, const double* y,
-                      std::size_t n, double t, const float* const* wc, const float* const* ws,
-                      double* const* oc, double* const* os) {
+void wave_sums_scalar(const detail::KernelView& k, const double* x, const double* y, std::size_t n,
+                      double t, const float* const* wc, const float* const* ws, double* const* oc,
+                      double* const* os) {
   for (std::size_t p = 0; p < n; ++p) {
     double sc[NC > 0 ? NC : 1] = {};
     double ss[NS > 0 ? NS : 1] = {};
@@ -88,7 +87,8 @@ Profiles profiles(double k, double zs, double h) {
 
 WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opts)
     : components_(std::move(components)), opts_(opts) {
-  if (!(opts_.depth_m > 0.0)) throw Error("depth_m: must be > 0 (or absent for deep water), got " + num(opts_.depth_m));
+  if (!(opts_.depth_m > 0.0))
+    throw Error("depth_m: must be > 0 (or absent for deep water), got " + num(opts_.depth_m));
   if (!(std::isfinite(opts_.gravity_m_s2) && opts_.gravity_m_s2 > 0.0))
     throw Error("gravity_m_s2: must be a positive finite number, got " + num(opts_.gravity_m_s2));
   if (!(std::isfinite(opts_.density_kg_m3) && opts_.density_kg_m3 > 0.0))
@@ -125,9 +125,8 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
       m0 += 0.5 * c.amplitude_m * c.amplitude_m;
       amax = std::max(amax, c.amplitude_m);
     }
-    const double trough = components_.size() == 1
-                              ? amax
-                              : std::max(amax, std::min(max_crest_, 2.0 * std::sqrt(m0)));
+    const double trough =
+        components_.size() == 1 ? amax : std::max(amax, std::min(max_crest_, 2.0 * std::sqrt(m0)));
     if (!(opts_.depth_m > trough))
       throw Error("depth_m: " + num(opts_.depth_m) + " m is not deeper than the wave trough (" +
                   num(trough) + " m below the mean level): the sea bed would fall dry");
@@ -143,7 +142,8 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
   Kernel& K = kernel_;
   K.n = np;
   for (auto* v : {&K.kx, &K.ky, &K.omega, &K.phase}) v->assign(np, 0.0);
-  for (auto* v : {&K.a, &K.akx, &K.aky, &K.qadx, &K.qady, &K.qadxkx, &K.qadxky, &K.qadyky})
+  for (auto* v : {&K.a, &K.akx, &K.aky, &K.qadx, &K.qady, &K.qadxkx, &K.qadxky, &K.qadyky, &K.k,
+                  &K.awx, &K.awy, &K.aw, &K.aw2x, &K.aw2y, &K.aw2, &K.kh2, &K.ip, &K.iu})
     v->assign(np, 0.0f);
   const double Q = opts_.gerstner_steepness;
   for (std::size_t i = 0; i < n; ++i) {
@@ -162,6 +162,21 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
     K.qadxkx[i] = static_cast<float>(Q * a * dx * kx);
     K.qadxky[i] = static_cast<float>(Q * a * dx * ky);
     K.qadyky[i] = static_cast<float>(Q * a * dy * ky);
+    const double k = c.k_rad_m, w = c.omega_rad_s;
+    K.k[i] = static_cast<float>(k);
+    K.awx[i] = static_cast<float>(a * w * dx);
+    K.awy[i] = static_cast<float>(a * w * dy);
+    K.aw[i] = static_cast<float>(a * w);
+    K.aw2x[i] = static_cast<float>(a * w * w * dx);
+    K.aw2y[i] = static_cast<float>(a * w * w * dy);
+    K.aw2[i] = static_cast<float>(a * w * w);
+    if (!deep()) {
+      // profiles with exponentials (see profiles()): kh > 40 is deep water to float precision
+      const double kh = std::min(k * opts_.depth_m, 40.0), c2 = std::exp(-2.0 * kh);
+      K.kh2[i] = static_cast<float>(2.0 * k * opts_.depth_m);
+      K.ip[i] = static_cast<float>(1.0 / (1.0 + c2));
+      K.iu[i] = static_cast<float>(1.0 / (1.0 - c2));
+    }
   }
 }
 
@@ -178,9 +193,7 @@ double WaveField::ramp_rate(double t) const {
   return 0.5 * kPi / T * std::sin(kPi * t / T);
 }
 
-bool WaveField::deep() const {
-  return !std::isfinite(opts_.depth_m);
-}
+bool WaveField::deep() const { return !std::isfinite(opts_.depth_m); }
 
 bool WaveField::simd_available() { return detail::cpu_has_avx2_fma(); }
 
@@ -260,7 +273,7 @@ double WaveField::elevation(double x, double y, double t) const {
 Eigen::Vector2d WaveField::slope(double x, double y, double t) const {
   const Eigen::Vector2d X = undisplaced(x, y, t);
   const double Q = opts_.gerstner_steepness;
-  Eigen::Vector2d g_X = Eigen::Vector2d::Zero();  // ∂η/∂X
+  Eigen::Vector2d g_X = Eigen::Vector2d::Zero();    // ∂η/∂X
   Eigen::Matrix2d J = Eigen::Matrix2d::Identity();  // ∂x/∂X of the Gerstner map
   for (const auto& c : components_) {
     const double kx = c.kx(), ky = c.ky();
@@ -293,62 +306,86 @@ double WaveField::stretched_z(double z, double eta) const {
   return zs;
 }
 
-Eigen::Vector3d WaveField::velocity(const Eigen::Vector3d& p, double t) const {
-  const Eigen::Vector2d X = undisplaced(p.x(), p.y(), t);
-  const double zs = stretched_z(p.z(), elevation(p.x(), p.y(), t));
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+// The scalar reference of the kinematics query (formulas: ocean/wave_kinematics.h). Gerstner
+// fields: η, ∇η of the displaced surface; the phases of the sub-surface sums at the undisplaced
+// position X.
+WaveField::PointKinematics WaveField::point_kinematics(double x, double y, double z, double t,
+                                                       bool want_slope, bool sub) const {
+  PointKinematics o;
+  o.eta = elevation(x, y, t);
+  if (want_slope) {
+    const Eigen::Vector2d s = slope(x, y, t);
+    o.slope_x = s.x();
+    o.slope_y = s.y();
+  }
+  if (!sub) return o;
+  const Eigen::Vector2d X = undisplaced(x, y, t);
+  const double zs = stretched_z(z, o.eta);
+  double dyn = 0.0;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero(), acc = Eigen::Vector3d::Zero();
   for (const auto& c : components_) {
     const double dx = std::sin(c.direction_rad), dy = std::cos(c.direction_rad);
     const double psi = c.k_rad_m * (dx * X.x() + dy * X.y()) - c.omega_rad_s * t + c.phase_rad;
-    const Profiles z = profiles(c.k_rad_m, zs, opts_.depth_m);
-    const double aw = c.amplitude_m * c.omega_rad_s;
-    // u = a ω Zu cos ψ d,  w = a ω Zw sin ψ  (potential φ = (a g/ω) Zp sin ψ)
-    const double uh = aw * z.u * std::cos(psi);
-    v += Eigen::Vector3d(uh * dx, uh * dy, aw * z.w * std::sin(psi));
+    const double cp = std::cos(psi), sp = std::sin(psi);
+    const Profiles zp = profiles(c.k_rad_m, zs, opts_.depth_m);
+    const double aw = c.amplitude_m * c.omega_rad_s, aw2 = aw * c.omega_rad_s;
+    // p: Σ a Zp cos ψ; u = a ω Zu cos ψ d, w = a ω Zw sin ψ (potential φ = (a g/ω) Zp sin ψ);
+    // ∂u/∂t = a ω² Zu sin ψ d, ∂w/∂t = −a ω² Zw cos ψ
+    dyn += c.amplitude_m * zp.p * cp;
+    const double uh = aw * zp.u * cp, ah = aw2 * zp.u * sp;
+    v += Eigen::Vector3d(uh * dx, uh * dy, aw * zp.w * sp);
+    acc += Eigen::Vector3d(ah * dx, ah * dy, -aw2 * zp.w * cp);
   }
-  return ramp(t) * v;
+  const double r = ramp(t), rr = ramp_rate(t);
+  o.u = r * v;
+  o.a = r * acc + rr * v;  // ∂(r u)/∂t = r ∂u/∂t + ṙ u
+  // p = ρ g [r Σ a Zp(z') cos ψ − z] (shared/reference/README.md); 0 at and above the surface
+  o.p = z < o.eta ? opts_.density_kg_m3 * opts_.gravity_m_s2 * (r * dyn - z) : 0.0;
+  return o;
+}
+
+Eigen::Vector3d WaveField::velocity(const Eigen::Vector3d& p, double t) const {
+  return point_kinematics(p.x(), p.y(), p.z(), t, false, true).u;
 }
 
 Eigen::Vector3d WaveField::acceleration(const Eigen::Vector3d& p, double t) const {
-  const Eigen::Vector2d X = undisplaced(p.x(), p.y(), t);
-  const double zs = stretched_z(p.z(), elevation(p.x(), p.y(), t));
-  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-  for (const auto& c : components_) {
-    const double dx = std::sin(c.direction_rad), dy = std::cos(c.direction_rad);
-    const double psi = c.k_rad_m * (dx * X.x() + dy * X.y()) - c.omega_rad_s * t + c.phase_rad;
-    const Profiles z = profiles(c.k_rad_m, zs, opts_.depth_m);
-    const double aw2 = c.amplitude_m * c.omega_rad_s * c.omega_rad_s;
-    // ∂u/∂t = a ω² Zu sin ψ d,  ∂w/∂t = −a ω² Zw cos ψ
-    const double ah = aw2 * z.u * std::sin(psi);
-    acc += Eigen::Vector3d(ah * dx, ah * dy, -aw2 * z.w * std::cos(psi));
-  }
-  // ∂(r u)/∂t = r ∂u/∂t + ṙ u
-  const double rr = ramp_rate(t);
-  Eigen::Vector3d out = ramp(t) * acc;
-  if (rr != 0.0) out += (rr / ramp(t)) * velocity(p, t);
-  return out;
+  return point_kinematics(p.x(), p.y(), p.z(), t, false, true).a;
 }
 
 double WaveField::pressure(const Eigen::Vector3d& p, double t) const {
-  const double eta = elevation(p.x(), p.y(), t);
-  if (p.z() >= eta) return 0.0;
-  const Eigen::Vector2d X = undisplaced(p.x(), p.y(), t);
-  const double zs = stretched_z(p.z(), eta);
-  double dyn = 0.0;
-  for (const auto& c : components_) {
-    const double psi = c.kx() * X.x() + c.ky() * X.y() - c.omega_rad_s * t + c.phase_rad;
-    dyn += c.amplitude_m * profiles(c.k_rad_m, zs, opts_.depth_m).p * std::cos(psi);
+  return point_kinematics(p.x(), p.y(), p.z(), t, false, true).p;
+}
+
+void WaveField::kinematics_reference(const KinematicsBatch& b, double t) const {
+  const bool sub = b.u || b.ax || b.p;
+  SEAWAY_CHECK(b.x && b.y && (!sub || b.z), "kinematics: x, y (and z) needed");
+  for (std::size_t i = 0; i < b.n; ++i) {
+    const PointKinematics o =
+        point_kinematics(b.x[i], b.y[i], sub ? b.z[i] : 0.0, t, b.slope_x != nullptr, sub);
+    if (b.eta) b.eta[i] = o.eta;
+    if (b.slope_x) {
+      b.slope_x[i] = o.slope_x;
+      b.slope_y[i] = o.slope_y;
+    }
+    if (b.u) {
+      b.u[i] = o.u.x();
+      b.v[i] = o.u.y();
+      b.w[i] = o.u.z();
+    }
+    if (b.ax) {
+      b.ax[i] = o.a.x();
+      b.ay[i] = o.a.y();
+      b.az[i] = o.a.z();
+    }
+    if (b.p) b.p[i] = o.p;
   }
-  // p = ρ g [Σ a Zp(z') cos ψ − z]  (shared/reference/README.md); = 0 at z = η.
-  return opts_.density_kg_m3 * opts_.gravity_m_s2 * (ramp(t) * dyn - p.z());
 }
 
 // ---------------------------------------------------------------------------------------------
 // batched queries
 
 template <class F>
-void WaveField::for_chunks(std::size_t n, const BatchOptions& opts, std::size_t cost,
-                           F&& f) const {
+void WaveField::for_chunks(std::size_t n, const BatchOptions& opts, std::size_t cost, F&& f) const {
   // below ~64k point·components the hand-off costs more than it saves
   ThreadPool& pool = opts.pool ? *opts.pool : ThreadPool::shared();
   if (opts.parallel && n > 1 && n * std::max<std::size_t>(cost, 1) >= 65536 && pool.size() > 1) {
@@ -483,8 +520,8 @@ void WaveField::sample_surface(std::span<const double> x, std::span<const double
                    level.aky.size() == level.padded,
                "LodLevel does not belong to this field");
   // the kernel reads kx, ky, ω, φ of this field up to level.padded (≤ kernel_.n, zero-padded)
-  const detail::KernelView kv{level.padded, level.count, kernel_.kx.data(), kernel_.ky.data(),
-                              kernel_.omega.data(), kernel_.phase.data()};
+  const detail::KernelView kv{level.padded,      level.count,          kernel_.kx.data(),
+                              kernel_.ky.data(), kernel_.omega.data(), kernel_.phase.data()};
   const float* wa[1] = {level.a.data()};
   const float* wg[2] = {level.akx.data(), level.aky.data()};
   const double r = ramp(t);
@@ -515,8 +552,87 @@ void WaveField::sample_pressure(std::span<const double> x, std::span<const doubl
                                 const BatchOptions& opts) const {
   SEAWAY_CHECK(x.size() == y.size() && x.size() == z.size() && x.size() == p.size(),
                "span sizes differ");
-  for_chunks(x.size(), opts, kernel_.n * 4, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) p[i] = pressure({x[i], y[i], z[i]}, t);
+  KinematicsBatch b;
+  b.n = x.size();
+  b.x = x.data();
+  b.y = y.data();
+  b.z = z.data();
+  b.p = p.data();
+  kinematics(b, t, opts);
+}
+
+void WaveField::kinematics(const KinematicsBatch& b, double t, const BatchOptions& opts) const {
+  const bool sub = b.u || b.ax || b.p;
+  SEAWAY_CHECK(b.x && b.y && (!sub || b.z), "kinematics: x, y (and z) needed");
+  SEAWAY_CHECK(
+      !b.slope_x == !b.slope_y && !b.u == !b.v && !b.u == !b.w && !b.ax == !b.ay && !b.ax == !b.az,
+      "kinematics: slope, velocity and acceleration are all components or none");
+  const bool simd = opts.simd && detail::cpu_has_avx2_fma() && opts_.gerstner_steepness == 0.0;
+  detail::KinematicsView kv;
+  if (simd) {
+    const Kernel& K = kernel_;
+    kv.n = components_.size();
+    kv.kx = K.kx.data();
+    kv.ky = K.ky.data();
+    kv.omega = K.omega.data();
+    kv.phase = K.phase.data();
+    kv.a = K.a.data();
+    kv.akx = K.akx.data();
+    kv.aky = K.aky.data();
+    kv.k = K.k.data();
+    kv.awx = K.awx.data();
+    kv.awy = K.awy.data();
+    kv.aw = K.aw.data();
+    kv.aw2x = K.aw2x.data();
+    kv.aw2y = K.aw2y.data();
+    kv.aw2 = K.aw2.data();
+    kv.kh2 = K.kh2.data();
+    kv.ip = K.ip.data();
+    kv.iu = K.iu.data();
+    kv.deep = deep();
+    kv.depth = opts_.depth_m;
+    kv.rho_g = opts_.density_kg_m3 * opts_.gravity_m_s2;
+    kv.ramp = ramp(t);
+    kv.ramp_rate = ramp_rate(t);
+  }
+  const std::size_t cost = kernel_.n * (sub ? 6 : 2);
+  for_chunks(b.n, opts, cost, [&](std::size_t lo, std::size_t hi) {
+    auto at = [lo](auto* p) { return p ? p + lo : p; };
+    if (simd) {
+      detail::KinematicsIo io;
+      io.n = hi - lo;
+      io.x = at(b.x);
+      io.y = at(b.y);
+      io.z = at(b.z);
+      io.eta = at(b.eta);
+      io.slope_x = at(b.slope_x);
+      io.slope_y = at(b.slope_y);
+      io.u = at(b.u);
+      io.v = at(b.v);
+      io.w = at(b.w);
+      io.ax = at(b.ax);
+      io.ay = at(b.ay);
+      io.az = at(b.az);
+      io.p = at(b.p);
+      detail::kinematics_avx2(kv, t, io);
+    } else {
+      KinematicsBatch part = b;
+      part.n = hi - lo;
+      part.x = at(b.x);
+      part.y = at(b.y);
+      part.z = at(b.z);
+      part.eta = at(b.eta);
+      part.slope_x = at(b.slope_x);
+      part.slope_y = at(b.slope_y);
+      part.u = at(b.u);
+      part.v = at(b.v);
+      part.w = at(b.w);
+      part.ax = at(b.ax);
+      part.ay = at(b.ay);
+      part.az = at(b.az);
+      part.p = at(b.p);
+      kinematics_reference(part, t);
+    }
   });
 }
 

@@ -24,6 +24,7 @@
 
 #include "ocean/constants.h"
 #include "ocean/dispersion.h"
+#include "ocean/wave_kinematics.h"
 
 namespace seaway {
 class ThreadPool;
@@ -50,10 +51,10 @@ struct WaveComponent {
 };
 
 struct WaveFieldOptions {
-  double depth_m = kDeepWater;          ///< water depth h [m]; ∞ = deep water
-  double gravity_m_s2 = kGravity;       ///< g [m/s²]
+  double depth_m = kDeepWater;              ///< water depth h [m]; ∞ = deep water
+  double gravity_m_s2 = kGravity;           ///< g [m/s²]
   double density_kg_m3 = kSeaWaterDensity;  ///< ρ [kg/m³]
-  double gerstner_steepness = 0.0;      ///< Q ∈ [0, 1]; 0 = linear (Airy) surface
+  double gerstner_steepness = 0.0;          ///< Q ∈ [0, 1]; 0 = linear (Airy) surface
   /// Smooth start [s]: every wave quantity is multiplied by r(t) = ½(1 − cos(π t/T)) for
   /// 0 ≤ t < T (0 before, 1 after); 0 = none. Linear surface only (not with Gerstner).
   double ramp_s = 0.0;
@@ -61,8 +62,8 @@ struct WaveFieldOptions {
 
 /// Execution options of the batched queries.
 struct BatchOptions {
-  bool parallel = true;  ///< spread large batches over the shared thread pool
-  bool simd = true;      ///< use the AVX2 kernel when the CPU has it (else portable scalar)
+  bool parallel = true;        ///< spread large batches over the shared thread pool
+  bool simd = true;            ///< use the AVX2 kernel when the CPU has it (else portable scalar)
   ThreadPool* pool = nullptr;  ///< nullptr = ThreadPool::shared()
 };
 
@@ -102,6 +103,8 @@ class WaveField {
   Eigen::Vector2d slope(double x, double y, double t) const;
   /// Upward unit normal of the surface.
   Eigen::Vector3d normal(double x, double y, double t) const;
+  // velocity(), acceleration() and pressure() are the scalar reference of the batched
+  // kinematics query (kinematics_reference) at one point; formulas in ocean/wave_kinematics.h.
   /// Orbital velocity [m/s] at world point p (z up, 0 = mean level). Wheeler-stretched; above
   /// the surface the surface value (z' = 0) is returned.
   Eigen::Vector3d velocity(const Eigen::Vector3d& p, double t) const;
@@ -123,12 +126,21 @@ class WaveField {
                         std::span<double> eta, const BatchOptions& opts = {}) const;
   /// η and slope at n points.
   void sample_surface(std::span<const double> x, std::span<const double> y, double t,
-                      std::span<double> eta, std::span<double> slope_x,
-                      std::span<double> slope_y, const BatchOptions& opts = {}) const;
-  /// Incident pressure at n points (double precision).
+                      std::span<double> eta, std::span<double> slope_x, std::span<double> slope_y,
+                      const BatchOptions& opts = {}) const;
+  /// Incident pressure at n points (kinematics() with only p wanted).
   void sample_pressure(std::span<const double> x, std::span<const double> y,
                        std::span<const double> z, double t, std::span<double> p,
                        const BatchOptions& opts = {}) const;
+
+  // --- the batched kinematics query (ocean/wave_kinematics.h) ---------------------------------
+  /// η, ∇η, orbital velocity and acceleration and incident pressure (whichever outputs are
+  /// non-null) at b.n points, in one pass over the components: the AVX2 kernel for a linear
+  /// surface when opts.simd and the CPU has it, else kinematics_reference. Allocates nothing.
+  void kinematics(const KinematicsBatch& b, double t, const BatchOptions& opts = {}) const;
+  /// The same query in double precision with std:: trig, point by point: the reference the
+  /// SIMD kernel is tested against, and the fallback without AVX2 (and for Gerstner fields).
+  void kinematics_reference(const KinematicsBatch& b, double t) const;
 
   /// True when the AVX2 kernel is compiled in and the CPU supports AVX2 and FMA.
   static bool simd_available();
@@ -138,8 +150,8 @@ class WaveField {
   /// contribution of component i scaled by a weight w_i ∈ [0, 1] (a fade factor). Model data:
   /// build it once with lod_level(); the query with it allocates nothing.
   struct LodLevel {
-    std::size_t count = 0;   ///< components evaluated: 1 + the last index with w_i > 0
-    std::size_t padded = 0;  ///< count rounded up to a multiple of 8
+    std::size_t count = 0;           ///< components evaluated: 1 + the last index with w_i > 0
+    std::size_t padded = 0;          ///< count rounded up to a multiple of 8
     std::vector<float> a, akx, aky;  ///< w a, −w a kx, −w a ky; zero past count
   };
   /// The level of per-component weights (weights.size() == components().size(), each in
@@ -163,11 +175,21 @@ class WaveField {
     // float weights: amplitude; −a kx, −a ky (slope); Q a dx, Q a dy (Gerstner displacement);
     // Q a dx kx, Q a dx ky, Q a dy ky (Gerstner Jacobian).
     std::vector<float> a, akx, aky, qadx, qady, qadxkx, qadxky, qadyky;
+    // kinematics (ocean/wave_kernel.h, KinematicsView): k; a ω dx, a ω dy, a ω; a ω² dx,
+    // a ω² dy, a ω²; finite depth 2kh, 1/(1 + e^{−2kh}), 1/(1 − e^{−2kh})
+    std::vector<float> k, awx, awy, aw, aw2x, aw2y, aw2, kh2, ip, iu;
   };
 
  private:
   // stretched depth z' and vertical profile of component i
   double stretched_z(double z, double eta) const;
+  // the scalar reference at one point: writes whichever of the outputs are non-null
+  struct PointKinematics {
+    double eta = 0.0, slope_x = 0.0, slope_y = 0.0, p = 0.0;
+    Eigen::Vector3d u = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
+  };
+  PointKinematics point_kinematics(double x, double y, double z, double t, bool slope,
+                                   bool sub) const;
   // undisplaced position (X, Y) of the Gerstner surface point above (x, y), batched kernel
   void invert_gerstner(bool simd, const detail::KernelView& kv, double x, double y, double t,
                        double& X, double& Y) const;

@@ -22,9 +22,45 @@ struct KernelView {
 /// half-turn count; float accumulation. Error ≲ 1e-6 of Σ|w| for up to thousands of terms.
 /// Instantiated for (NC, NS) = (1,0), (1,2), (0,2), (4,2).
 template <int NC, int NS>
-void wave_sums_avx2(const KernelView& k, const double* x, const double* y, std::size_t n,
-                    double t, const float* const* wc, const float* const* ws, double* const* oc,
+void wave_sums_avx2(const KernelView& k, const double* x, const double* y, std::size_t n, double t,
+                    const float* const* wc, const float* const* ws, double* const* oc,
                     double* const* os);
+
+/// Per-component tables of the kinematics kernel (ocean/wave_kinematics.h), n entries each
+/// (the kernel reads n, not the padding). Weights in float: a, −a kx, −a ky (η, ∇η); k;
+/// a ω dx, a ω dy, a ω (velocity); a ω² dx, a ω² dy, a ω² (acceleration); finite depth: 2 k h
+/// and 1/(1 + e^{−2kh}), 1/(1 − e^{−2kh}) (the profiles written with exponentials).
+struct KinematicsView {
+  std::size_t n = 0;
+  const double* kx = nullptr;
+  const double* ky = nullptr;
+  const double* omega = nullptr;
+  const double* phase = nullptr;
+  const float *a = nullptr, *akx = nullptr, *aky = nullptr, *k = nullptr;
+  const float *awx = nullptr, *awy = nullptr, *aw = nullptr;
+  const float *aw2x = nullptr, *aw2y = nullptr, *aw2 = nullptr;
+  const float *kh2 = nullptr, *ip = nullptr, *iu = nullptr;
+  bool deep = true;
+  double depth = 0.0;      ///< h [m] (finite depth)
+  double rho_g = 0.0;      ///< ρ g [Pa/m]
+  double ramp = 1.0;       ///< r(t)
+  double ramp_rate = 0.0;  ///< ṙ(t) [1/s]
+};
+
+/// Points and outputs of one kernel call (pointers as in ocean::KinematicsBatch).
+struct KinematicsIo {
+  std::size_t n = 0;
+  const double *x = nullptr, *y = nullptr, *z = nullptr;
+  double *eta = nullptr, *slope_x = nullptr, *slope_y = nullptr;
+  double *u = nullptr, *v = nullptr, *w = nullptr;
+  double *ax = nullptr, *ay = nullptr, *az = nullptr;
+  double* p = nullptr;
+};
+
+/// AVX2 + FMA kinematics kernel, 8 points per register: one pass over the components gives
+/// sin ψ, cos ψ (the same polynomials as wave_sums_avx2), η and ∇η; the stretched profiles and
+/// the sub-surface sums reuse those sines and cosines. Linear (non-Gerstner) fields only.
+void kinematics_avx2(const KinematicsView& k, double t, const KinematicsIo& io);
 
 /// True when the CPU runs AVX2 and FMA.
 bool cpu_has_avx2_fma();

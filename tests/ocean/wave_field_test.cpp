@@ -184,7 +184,15 @@ TEST(WaveField, ParallelBatchesAreBitIdenticalToSerial) {
 TEST(WaveField, BatchedPressureMatchesScalar) {
   const WaveField f = irregular(16, 4, 30.0);
   std::vector<double> x{0, 10, 20, 30}, y{0, 5, -5, 0}, z{-1, -3, 2, -29}, p(4);
-  f.sample_pressure(x, y, z, 11.0, p);
+  double sa = 0.0;
+  for (const auto& c : f.components()) sa += c.amplitude_m;
+  f.sample_pressure(x, y, z, 11.0, p);  // the SIMD kernel when the CPU has AVX2
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(p[i], f.pressure({x[i], y[i], z[i]}, 11.0),
+                2e-6 * kSeaWaterDensity * kGravity * sa);
+  BatchOptions scalar;
+  scalar.simd = false;  // the scalar reference: the same numbers as the scalar query
+  f.sample_pressure(x, y, z, 11.0, p, scalar);
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(p[i], f.pressure({x[i], y[i], z[i]}, 11.0));
 }
 
