@@ -1,7 +1,7 @@
 // Panel forces of a ~4,000-triangle hull (assets/hulls/ship120, 4198 triangles) in a
 // 32-component JONSWAP sea, one core, by stage: wave sampling (η at every vertex, incident
 // pressure and orbital velocity at the vertices of wet triangles), clipping, integration.
-// Goal (issue 4): ≤ 150 µs per evaluation. Baseline: the same forces with the vertex pressures
+// Goal (issues 4, 13): ≤ 150 µs per evaluation. Baseline: the same forces with the vertex pressures
 // from the scalar WaveField::pressure() (which recomputes η) — the naive way.
 #include <benchmark/benchmark.h>
 
@@ -74,6 +74,15 @@ void PanelForces_total(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
   st.counters["pieces"] = double(r.pieces);
   st.counters["triangles"] = double(s.model->triangles.size());
+  // vertices; those given pressure and velocity in the kinematics query (can be wet); wet ones
+  double maybe = 0, wet = 0;
+  for (std::size_t i = 0; i < s.state->x.size(); ++i) {
+    maybe += s.state->maybe[i];
+    wet += s.state->wet[i];
+  }
+  st.counters["vertices"] = double(s.state->x.size());
+  st.counters["kin_points"] = maybe;
+  st.counters["wet_vertices"] = wet;
 }
 
 void PanelForces_stage(benchmark::State& st, int stage) {

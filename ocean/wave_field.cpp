@@ -598,41 +598,25 @@ void WaveField::kinematics(const KinematicsBatch& b, double t, const BatchOption
   const std::size_t cost = kernel_.n * (sub ? 6 : 2);
   for_chunks(b.n, opts, cost, [&](std::size_t lo, std::size_t hi) {
     auto at = [lo](auto* p) { return p ? p + lo : p; };
-    if (simd) {
-      detail::KinematicsIo io;
-      io.n = hi - lo;
-      io.x = at(b.x);
-      io.y = at(b.y);
-      io.z = at(b.z);
-      io.eta = at(b.eta);
-      io.slope_x = at(b.slope_x);
-      io.slope_y = at(b.slope_y);
-      io.u = at(b.u);
-      io.v = at(b.v);
-      io.w = at(b.w);
-      io.ax = at(b.ax);
-      io.ay = at(b.ay);
-      io.az = at(b.az);
-      io.p = at(b.p);
-      detail::kinematics_avx2(kv, t, io);
-    } else {
-      KinematicsBatch part = b;
-      part.n = hi - lo;
-      part.x = at(b.x);
-      part.y = at(b.y);
-      part.z = at(b.z);
-      part.eta = at(b.eta);
-      part.slope_x = at(b.slope_x);
-      part.slope_y = at(b.slope_y);
-      part.u = at(b.u);
-      part.v = at(b.v);
-      part.w = at(b.w);
-      part.ax = at(b.ax);
-      part.ay = at(b.ay);
-      part.az = at(b.az);
-      part.p = at(b.p);
+    KinematicsBatch part;
+    part.n = hi - lo;
+    part.x = at(b.x);
+    part.y = at(b.y);
+    part.z = at(b.z);
+    part.eta = at(b.eta);
+    part.slope_x = at(b.slope_x);
+    part.slope_y = at(b.slope_y);
+    part.u = at(b.u);
+    part.v = at(b.v);
+    part.w = at(b.w);
+    part.ax = at(b.ax);
+    part.ay = at(b.ay);
+    part.az = at(b.az);
+    part.p = at(b.p);
+    if (simd)
+      detail::kinematics_avx2(kv, t, part);
+    else
       kinematics_reference(part, t);
-    }
   });
 }
 

@@ -6,6 +6,8 @@
 // -mavx2 -mfma and must not emit inline library code that other units could link to.
 #include <cstddef>
 
+#include "ocean/wave_kinematics.h"  // plain struct, no std:: templates
+
 namespace seaway::ocean::detail {
 
 struct KernelView {
@@ -47,20 +49,10 @@ struct KinematicsView {
   double ramp_rate = 0.0;  ///< ṙ(t) [1/s]
 };
 
-/// Points and outputs of one kernel call (pointers as in ocean::KinematicsBatch).
-struct KinematicsIo {
-  std::size_t n = 0;
-  const double *x = nullptr, *y = nullptr, *z = nullptr;
-  double *eta = nullptr, *slope_x = nullptr, *slope_y = nullptr;
-  double *u = nullptr, *v = nullptr, *w = nullptr;
-  double *ax = nullptr, *ay = nullptr, *az = nullptr;
-  double* p = nullptr;
-};
-
 /// AVX2 + FMA kinematics kernel, 8 points per register: one pass over the components gives
 /// sin ψ, cos ψ (the same polynomials as wave_sums_avx2), η and ∇η; the stretched profiles and
 /// the sub-surface sums reuse those sines and cosines. Linear (non-Gerstner) fields only.
-void kinematics_avx2(const KinematicsView& k, double t, const KinematicsIo& io);
+void kinematics_avx2(const KinematicsView& k, double t, const KinematicsBatch& io);
 
 /// True when the CPU runs AVX2 and FMA.
 bool cpu_has_avx2_fma();

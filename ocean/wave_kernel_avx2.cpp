@@ -142,7 +142,7 @@ constexpr std::size_t kBuffered = 256;
 // One block of up to 8 points per register. kSub: velocity, acceleration and pressure
 // (the stretched profiles); kAcc: acceleration too; kDeep: e^{k z'} profiles.
 template <bool kSlope, bool kSub, bool kAcc, bool kDeep>
-void kinematics_impl(const KinematicsView& k, double t, const KinematicsIo& io) {
+void kinematics_impl(const KinematicsView& k, double t, const KinematicsBatch& io) {
   alignas(32) float cbuf[kSub ? kBuffered * 8 : 8];
   alignas(32) float sbuf[kSub ? kBuffered * 8 : 8];
   const bool buffered = k.n <= kBuffered;
@@ -275,7 +275,7 @@ void kinematics_impl(const KinematicsView& k, double t, const KinematicsIo& io) 
 }
 
 template <bool kSlope, bool kSub, bool kAcc>
-void kinematics_depth(const KinematicsView& k, double t, const KinematicsIo& io) {
+void kinematics_depth(const KinematicsView& k, double t, const KinematicsBatch& io) {
   if (k.deep)
     kinematics_impl<kSlope, kSub, kAcc, true>(k, t, io);
   else
@@ -284,7 +284,7 @@ void kinematics_depth(const KinematicsView& k, double t, const KinematicsIo& io)
 
 }  // namespace
 
-void kinematics_avx2(const KinematicsView& k, double t, const KinematicsIo& io) {
+void kinematics_avx2(const KinematicsView& k, double t, const KinematicsBatch& io) {
   const bool slope = io.slope_x != nullptr;
   const bool acc = io.ax != nullptr;
   const bool sub = acc || io.u != nullptr || io.p != nullptr;
