@@ -125,15 +125,15 @@ bool fill_reference(RaoCaseResult& r, const buoyancy::RaoTable& t) {
 }
 
 int finish(const fs::path& out, std::vector<RaoCaseResult>& results, nlohmann::json run, bool json,
-           double tolerance, double wall_s) {
+           double tolerance, double wall_s, const std::vector<ExperimentPoint>& exp = {}) {
   std::sort(results.begin(), results.end(),
             [](const RaoCaseResult& a, const RaoCaseResult& b) { return a.c.index < b.c.index; });
   const bool incomplete = run.value("incomplete", false);
   fs::create_directories(out);
   write_cases_csv(out / "cases.csv", results);
   write_file_atomic(out / "run.json", run.dump(2) + "\n");
-  const auto plots = write_plots(out, results, run.value("hull", std::string("hull")));
-  write_html_report(out / "report.html", results, run, plots);
+  const auto plots = write_plots(out, results, run.value("hull", std::string("hull")), exp);
+  write_html_report(out / "report.html", results, run, plots, exp);
   // tolerance: physics against the linear model
   int outside = 0;
   if (tolerance > 0.0) {
@@ -212,12 +212,13 @@ int cmd_rao(const std::vector<std::string>& args) {
               "and steepness. `seaway rao merge DIR... --out DIR` joins shards.");
   a.option("hull", "NAME|FILE", "bundled hull name or hull file")
       .option("particulars", "L=..,B=..,T=..,CB=..", "main particulars (closed form only)")
-      .option("fn", "LIST", "Froude numbers (list a,b or range a:b:n)", std::string("0,0.2"))
+      .option("fn", "LIST", "Froude numbers (list a,b or range a:b:n)", std::string("0,0.2,0.3"))
       .option("heading", "LIST", "encounter angles μ [deg] (180 head seas)", std::string("180"))
       .option("lambda-over-l", "LIST", "wavelength / hull length", std::string("0.5:3.0:20"))
       .option("omega", "LIST", "wave frequencies [rad/s] (instead of --lambda-over-l)")
       .option("steepness", "LIST", "wave steepness H/λ", std::string("0.01"))
-      .option("reference", "FILE", "RAO table (CSV, or WAMIT .4 with --ulen) to compare")
+      .option("reference", "FILE",
+              "experiment CSV (points), RAO table CSV or WAMIT .4 (with --ulen) to compare")
       .option("ulen", "M", "WAMIT length scale ULEN for a .4 reference", std::string("1"))
       .option("shard", "K/N", "run the K-th of N shares of the sweep")
       .option("tolerance", "X", "exit 3 when physics leaves the linear model by more than X")
@@ -296,6 +297,7 @@ int cmd_rao(const std::vector<std::string>& args) {
                        " is steeper than breaking (H/λ > 1/7)");
   }
   std::optional<buoyancy::RaoTable> reference;
+  std::vector<ExperimentPoint> experiment;  // --reference in the experiment format: points
   if (a.given("reference")) {
     const std::string f = a.str("reference");
     check_input_file(f, "rao: --reference");
@@ -318,6 +320,8 @@ int cmd_rao(const std::vector<std::string>& args) {
         }
       }
       reference = buoyancy::RaoTable::read_wamit4(f, ulen);
+    } else if (is_experiment_csv(f)) {
+      experiment = read_experiment_csv(f, L);
     } else {
       reference = buoyancy::RaoTable::read_csv(f);
     }
@@ -484,6 +488,24 @@ int cmd_rao(const std::vector<std::string>& args) {
     }
   }
 
+  if (!experiment.empty()) {
+    // points are drawn only where they are; say which fall outside every case of the sweep
+    int outside = 0;
+    for (const auto& p : experiment) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& r : results)
+        if (std::abs(r.c.fn - p.fn) < 1e-6 && std::abs(r.c.heading_deg - p.heading_deg) < 1e-6) {
+          lo = std::min(lo, r.c.lambda_over_l);
+          hi = std::max(hi, r.c.lambda_over_l);
+        }
+      if (!(p.lambda_over_l >= lo && p.lambda_over_l <= hi)) ++outside;
+    }
+    if (outside > 0)
+      note(std::to_string(outside) + " of " + std::to_string(experiment.size()) +
+           " points of --reference " + a.str("reference") +
+           " lie outside the sweep's Fn, heading and λ/L: drawn where a case exists, never "
+           "compared by extrapolation");
+  }
   nlohmann::json run = {{"seaway_version", SEAWAY_VERSION},
                         {"hull", hull_name},
                         {"length_m", L},
@@ -511,10 +533,10 @@ int cmd_rao(const std::vector<std::string>& args) {
     run["cases_planned"] = results.size();
     std::fprintf(stderr, "seaway: rao: interrupted (signal %d): writing the %zu cases done\n", sig,
                  done.size());
-    finish(out, done, run, a.flag_set("json"), tolerance, wall);
+    finish(out, done, run, a.flag_set("json"), tolerance, wall, experiment);
     exit_interrupted(sig);
   }
-  return finish(out, results, run, a.flag_set("json"), tolerance, wall);
+  return finish(out, results, run, a.flag_set("json"), tolerance, wall, experiment);
 }
 
 }  // namespace seaway::apps

@@ -1,7 +1,9 @@
 #include "apps/rao_results.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -258,9 +260,361 @@ double shown_amp(const RaoCaseResult& r, int d, double a) {
 
 }  // namespace
 
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  for (auto& f : out) {
+    const auto a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
+    f = a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
+  }
+  return out;
+}
+
+// the first line that is neither empty nor a # comment
+std::vector<std::string> header_of(const std::string& text, int* line_no) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    if (line_no) *line_no = n;
+    return split_csv(line);
+  }
+  return {};
+}
+
+}  // namespace
+
+bool is_experiment_csv(const std::filesystem::path& path) {
+  const auto h = header_of(read_file(path), nullptr);
+  bool x = false, speed = false;
+  for (const auto& c : h) {
+    x = x || c == "lambda_over_l" || c == "omega_rad_s";
+    speed = speed || c == "speed_m_s";
+  }
+  return x && !speed;
+}
+
+std::vector<ExperimentPoint> read_experiment_csv(const std::filesystem::path& path,
+                                                 double length_m) {
+  const std::string text = read_file(path);
+  const std::string file = path.string();
+  int hline = 0;
+  const auto h = header_of(text, &hline);
+  std::map<std::string, int> col;
+  for (std::size_t i = 0; i < h.size(); ++i) col[h[i]] = int(i);
+  auto need = [&](const char* c) {
+    if (!col.count(c))
+      throw Error(file + ": line " + std::to_string(hline) + ": header: no '" + c + "' column");
+  };
+  need("dof");
+  need("amplitude");
+  const bool by_lambda = col.count("lambda_over_l") > 0;
+  if (!by_lambda) need("omega_rad_s");
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  std::vector<ExperimentPoint> pts;
+  const std::string stem = path.stem().string();
+  while (std::getline(in, line)) {
+    ++n;
+    if (n <= hline || line.empty() || line[0] == '#' ||
+        line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    const auto f = split_csv(line);
+    auto where = [&](const std::string& c) {
+      return file + ": line " + std::to_string(n) + ": " + c + ": ";
+    };
+    auto field = [&](const std::string& c) -> std::string {
+      const int i = col.at(c);
+      if (i >= int(f.size())) throw Error(where(c) + "missing");
+      return f[i];
+    };
+    auto number = [&](const std::string& c) {
+      const std::string v = field(c);
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(x))
+        throw Error(where(c) + "not a finite number: '" + v + "'");
+      return x;
+    };
+    ExperimentPoint p;
+    const std::string d = field("dof");
+    if (d == "heave")
+      p.dof = kHeave;
+    else if (d == "pitch")
+      p.dof = kPitch;
+    else if (d == "roll")
+      p.dof = kRoll;
+    else
+      throw Error(where("dof") + "expected heave, pitch or roll, got '" + d + "'");
+    if (col.count("fn")) p.fn = number("fn");
+    if (!(p.fn >= 0 && p.fn < 1)) throw Error(where("fn") + "must be in [0, 1)");
+    if (col.count("heading_deg")) p.heading_deg = number("heading_deg");
+    if (!(p.heading_deg >= 0 && p.heading_deg <= 360))
+      throw Error(where("heading_deg") + "must be in [0, 360]");
+    if (by_lambda) {
+      p.lambda_over_l = number("lambda_over_l");
+      if (!(p.lambda_over_l > 0)) throw Error(where("lambda_over_l") + "must be > 0");
+    } else {
+      const double w = number("omega_rad_s");
+      if (!(w > 0)) throw Error(where("omega_rad_s") + "must be > 0");
+      // deep water: λ = 2π g / ω²
+      p.lambda_over_l = 2.0 * M_PI * 9.81 / (w * w) / length_m;
+    }
+    p.amp = number("amplitude");
+    if (!(p.amp >= 0)) throw Error(where("amplitude") + "must be >= 0");
+    if (col.count("phase_deg") && col.at("phase_deg") < int(f.size()) &&
+        !f[col.at("phase_deg")].empty())
+      p.phase_deg = number("phase_deg");
+    p.label = stem;
+    if (col.count("label") && col.at("label") < int(f.size()) && !f[col.at("label")].empty())
+      p.label = f[col.at("label")];
+    pts.push_back(p);
+  }
+  if (pts.empty()) throw Error(file + ": no data rows");
+  return pts;
+}
+
+namespace {
+
+bool same_case(double fn, double hd, const ExperimentPoint& p) {
+  return std::abs(fn - p.fn) < 1e-6 && std::abs(hd - p.heading_deg) < 1e-6;
+}
+
+// a model's shown amplitude (heave m/m, rotations /kζ) interpolated linearly in λ/L over the
+// cases of one (fn, heading), inside their range only
+std::optional<double> model_at(const std::vector<const RaoCaseResult*>& cs, RaoModel m, int d,
+                               double lol) {
+  std::vector<std::pair<double, double>> xy;
+  for (const auto* r : cs) {
+    const auto& a = model_of(*r, m).amp[d];
+    if (a) xy.push_back({r->c.lambda_over_l, d == kHeave ? *a : *a / r->c.k_rad_m});
+  }
+  std::sort(xy.begin(), xy.end());
+  if (xy.size() < 2 || lol < xy.front().first || lol > xy.back().first) return std::nullopt;
+  for (std::size_t i = 1; i < xy.size(); ++i)
+    if (lol <= xy[i].first) {
+      const double w = (lol - xy[i - 1].first) / (xy[i].first - xy[i - 1].first);
+      return (1 - w) * xy[i - 1].second + w * xy[i].second;
+    }
+  return xy.back().second;
+}
+
+double wrap180(double d) {
+  while (d > 180) d -= 360;
+  while (d < -180) d += 360;
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::string> agreement_summary(const std::vector<RaoCaseResult>& rs,
+                                           const std::vector<ExperimentPoint>& exp) {
+  std::vector<std::string> out;
+  std::map<std::pair<double, double>, std::vector<const RaoCaseResult*>> groups;
+  for (const auto& r : rs) groups[{r.c.fn, r.c.heading_deg}].push_back(&r);
+  char b[600];
+  for (const auto& [key, cs] : groups) {
+    const auto [fn, hd] = key;
+    std::string sentence;
+    std::snprintf(b, sizeof b, "Fn %.2f, heading %.0f°: ", fn, hd);
+    sentence = b;
+    bool any = false;
+    for (int d : {kHeave, kPitch, kRoll}) {
+      // relative difference as the --tolerance check measures it: |phys − lin| over
+      // max(lin, 0.1) in the shown units
+      double worst = 0.0, worst_lol = 0.0, sum = 0.0, worst_ph = 0.0, worst_ph_lol = 0.0;
+      int n = 0;
+      for (const auto* r : cs) {
+        const auto &p = r->physics.amp[d], &l = r->linear.amp[d];
+        if (!p || !l) continue;
+        const double sc = d == kHeave ? 1.0 : r->c.k_rad_m;
+        const double e = std::abs(*p - *l) / sc / std::max(*l / sc, 0.1);
+        sum += e;
+        ++n;
+        if (e > worst) worst = e, worst_lol = r->c.lambda_over_l;
+        const auto &pp = r->physics.phase_deg[d], &lp = r->linear.phase_deg[d];
+        if (pp && lp && *l / sc > 0.05) {
+          const double dp = std::abs(wrap180(*pp - *lp));
+          if (dp > worst_ph) worst_ph = dp, worst_ph_lol = r->c.lambda_over_l;
+        }
+      }
+      if (n == 0) continue;
+      if (d == kRoll && worst < 1e-9) continue;
+      any = true;
+      if (worst <= 0.03)
+        std::snprintf(b, sizeof b,
+                      "%s: physics and linear model agree within %.1f%% (mean %.1f%%), phase "
+                      "within %.0f°; ",
+                      kRaoDofNames[d], 100 * worst, 100 * sum / n, worst_ph);
+      else
+        std::snprintf(b, sizeof b,
+                      "%s: they differ by up to %.1f%% at λ/L %.2f (mean %.1f%%), phase by up to "
+                      "%.0f° at λ/L %.2f; ",
+                      kRaoDofNames[d], 100 * worst, worst_lol, 100 * sum / n, worst_ph,
+                      worst_ph_lol);
+      sentence += b;
+    }
+    // against experiment points of this case
+    std::map<std::string, std::vector<const ExperimentPoint*>> by_label;
+    for (const auto& p : exp)
+      if (same_case(fn, hd, p)) by_label[p.label].push_back(&p);
+    for (const auto& [label, ps] : by_label) {
+      for (RaoModel m : {RaoModel::kPhysics, RaoModel::kLinear, RaoModel::kClosedForm}) {
+        for (int d : {kHeave, kPitch}) {
+          double s = 0.0;
+          int n = 0, outside = 0;
+          for (const auto* p : ps) {
+            if (p->dof != d) continue;
+            const auto v = model_at(cs, m, d, p->lambda_over_l);
+            if (!v) {
+              ++outside;
+              continue;
+            }
+            s += std::abs(*v - p->amp);
+            ++n;
+          }
+          if (n == 0) continue;
+          std::snprintf(b, sizeof b,
+                        "%s %s against %s: mean absolute error %.3f over %d points%s; ",
+                        kRaoModelNames[int(m)], kRaoDofNames[d], label.c_str(), s / n, n,
+                        outside ? " (points outside the computed λ/L range left out)" : "");
+          sentence += b;
+          any = true;
+        }
+      }
+    }
+    if (!any) continue;
+    sentence.resize(sentence.size() - 2);
+    out.push_back(sentence + ".");
+  }
+  return out;
+}
+
+namespace {
+
+const char* kStyle[4] = {"with points pt 7 ps 1.2", "with lines lw 2", "with lines lw 2 dt 2",
+                         "with linespoints lw 1 pt 4 dt 3"};
+
+// one figure per (fn, heading): rows heave, pitch (, roll); columns amplitude, phase; ω_e on
+// the top axis at the cases' λ/L
+std::vector<std::filesystem::path> write_case_plots(const std::filesystem::path& dir,
+                                                    const std::vector<RaoCaseResult>& rs,
+                                                    const std::string& title,
+                                                    const std::vector<ExperimentPoint>& exp) {
+  std::map<std::pair<double, double>, std::vector<const RaoCaseResult*>> groups;
+  for (const auto& r : rs) groups[{r.c.fn, r.c.heading_deg}].push_back(&r);
+  const bool no_roll = roll_zero_by_symmetry(rs);
+  const std::string hydro = sweep_hydrodynamics(rs);
+  std::vector<std::filesystem::path> files;
+  const char* ylabels[3] = {"heave z/ζ [m/m]", "pitch θ/(kζ) [-]", "roll φ/(kζ) [-]"};
+  for (const auto& [key, cs0] : groups) {
+    auto cs = cs0;
+    std::sort(cs.begin(), cs.end(),
+              [](auto* a, auto* b) { return a->c.lambda_over_l < b->c.lambda_over_l; });
+    const auto [fn, hd] = key;
+    std::vector<int> dofs = {kHeave, kPitch};
+    if (!no_roll) dofs.push_back(kRoll);
+    GnuplotScript g;
+    // top axis: ω_e at about six of the cases' λ/L
+    std::string x2 = "set x2tics (";
+    const std::size_t step = std::max<std::size_t>(1, cs.size() / 6);
+    for (std::size_t i = 0; i < cs.size(); i += step) {
+      char t[64];
+      std::snprintf(t, sizeof t, "%s\"%.3g\" %.6g", i ? ", " : "", cs[i]->c.omega_e_rad_s,
+                    cs[i]->c.lambda_over_l);
+      x2 += t;
+    }
+    x2 += ")";
+    double lo = cs.front()->c.lambda_over_l, hi = cs.back()->c.lambda_over_l;
+    for (const auto& p : exp)  // experiment points of this case widen the axis, never the models
+      if (same_case(fn, hd, p))
+        lo = std::min(lo, p.lambda_over_l), hi = std::max(hi, p.lambda_over_l);
+    if (!(hi > lo)) lo *= 0.9, hi *= 1.1;  // a single case
+    char head[300];
+    std::snprintf(head, sizeof head, "%s — Fn %.2f, heading %.0f°", title.c_str(), fn, hd);
+    std::ostringstream cmd;
+    cmd << "set multiplot layout " << dofs.size() << ",2 title '" << head << "'\n";
+    cmd << "set grid\nset key top right font ',8'\n";
+    char rng[120];
+    std::snprintf(rng, sizeof rng, "set xrange [%.6g:%.6g]\nset x2range [%.6g:%.6g]\n", lo, hi, lo,
+                  hi);
+    cmd << rng << x2 << "\nset x2label 'encounter frequency ω_e [rad/s]'\nset xtics nomirror\n";
+    int blocks = 0;
+    for (int d : dofs) {
+      for (int phase = 0; phase < 2; ++phase) {
+        std::string plot;
+        for (RaoModel m : kModels) {
+          std::vector<std::vector<double>> rows;
+          for (const auto* r : cs) {
+            const auto& v = phase ? model_of(*r, m).phase_deg[d] : model_of(*r, m).amp[d];
+            if (v) rows.push_back({r->c.lambda_over_l, phase ? *v : shown_amp(*r, d, *v)});
+          }
+          if (rows.empty()) continue;
+          const std::string name = "d" + std::to_string(blocks++);
+          g.data(name, rows);
+          plot += (plot.empty() ? "" : ", ") + ("$" + name) + " using 1:2 " + kStyle[int(m)] +
+                  " title '" + model_legend(m, hydro) + "'";
+        }
+        // experiment points: their own values only, never joined or extrapolated
+        std::map<std::string, std::vector<std::vector<double>>> pts;
+        for (const auto& p : exp) {
+          if (p.dof != d || !same_case(fn, hd, p)) continue;
+          if (phase && !p.phase_deg) continue;
+          pts[p.label].push_back({p.lambda_over_l, phase ? *p.phase_deg : p.amp});
+        }
+        int pt = 5;
+        for (auto& [label, rows] : pts) {
+          const std::string name = "d" + std::to_string(blocks++);
+          g.data(name, rows);
+          plot += (plot.empty() ? "" : ", ") + ("$" + name) + " using 1:2 with points pt " +
+                  std::to_string(pt++) + " ps 1.5 lc rgb 'black' title '" + label + "'";
+        }
+        if (plot.empty()) {
+          cmd << "set multiplot next\n";
+          continue;
+        }
+        cmd << "set title '" << kRaoDofNames[d] << (phase ? " phase" : " amplitude") << "'\n";
+        cmd << "set xlabel 'λ / L'\n";
+        if (phase)
+          cmd << "set ylabel 'phase lead over the wave at G [deg]'\nset yrange [-180:180]\n"
+                 "set ytics 90\n";
+        else
+          cmd << "set ylabel '" << ylabels[d] << "'\nset yrange [0:0.1<*]\nset ytics auto\n";
+        cmd << "plot " << plot << "\n";
+      }
+    }
+    cmd << "unset multiplot\n";
+    g.cmd(cmd.str());
+    char fname[120];
+    std::snprintf(fname, sizeof fname, "rao_case_fn%.2f_mu%.0f.png", fn, hd);
+    const auto file = dir / fname;
+    g.render_png(file, 1400, 420 * int(dofs.size()));
+    files.push_back(file);
+  }
+  return files;
+}
+
+}  // namespace
+
 std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
                                                const std::vector<RaoCaseResult>& rs,
-                                               const std::string& title) {
+                                               const std::string& title,
+                                               const std::vector<ExperimentPoint>& exp) {
   // one series per (fn, heading) and model
   std::set<std::pair<double, double>> groups;
   for (const auto& r : rs) groups.insert({r.c.fn, r.c.heading_deg});
@@ -336,11 +690,13 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       g.render_png(file, 1100, 600);
       files.push_back(file);
     }
+  for (const auto& f : write_case_plots(dir, rs, title, exp)) files.push_back(f);
   return files;
 }
 
 void write_html_report(const std::filesystem::path& path, const std::vector<RaoCaseResult>& rs,
-                       const nlohmann::json& run, const std::vector<std::filesystem::path>& plots) {
+                       const nlohmann::json& run, const std::vector<std::filesystem::path>& plots,
+                       const std::vector<ExperimentPoint>& exp) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>seaway rao report</title>\n"
        "<style>body{font-family:sans-serif;margin:2em;max-width:1200px}"
@@ -355,6 +711,29 @@ void write_html_report(const std::filesystem::path& path, const std::vector<RaoC
   if (incomplete)
     h << "<p class='warn'><b>INCOMPLETE</b>: the run was interrupted; this report holds the "
       << rs.size() << " of " << run.value("cases_planned", 0) << " cases that finished.</p>\n";
+  {
+    const std::string hd = sweep_hydrodynamics(rs);
+    h << "<h2>In words</h2>\n<p>Curves: <b>physics</b> = the time-domain towing tank "
+         "(nonlinear Froude–Krylov and hydrostatic panel pressure";
+    if (hd.empty() || hd.rfind("constant", 0) == 0)
+      h << ", the hull file's constant added mass and damping";
+    else
+      h << ", Cummins radiation (state-space) and scattered diffraction from <b>" << html_escape(hd)
+        << "</b>";
+    h << "); <b>linear</b> = the frequency-domain model from "
+      << (hd.empty() ? std::string("the same coefficients") : "<b>" + html_escape(hd) + "</b>")
+      << " (Froude–Krylov + diffraction excitation); <b>closed form</b> = Jensen, Mansour &amp; "
+         "Olsen (2004) from the main particulars (its own estimates)";
+    std::set<std::string> labels;
+    for (const auto& p : exp) labels.insert(p.label);
+    for (const auto& l : labels) h << "; <b>" << html_escape(l) << "</b> = experiment points";
+    if (run.value("reference", std::string()) != "" && exp.empty())
+      h << "; <b>reference table</b> = " << html_escape(run.value("reference", std::string()));
+    h << ".</p>\n<ul>\n";
+    for (const auto& sentence : agreement_summary(rs, exp))
+      h << "<li>" << html_escape(sentence) << "</li>\n";
+    h << "</ul>\n";
+  }
   std::size_t with_phys = 0, converged = 0;
   double worst_heave = 0.0;
   for (const auto& r : rs) {

@@ -56,13 +56,42 @@ std::vector<RaoCaseResult> read_cases_csv(const std::filesystem::path& path);
 /// The cases as JSON (the --json document's "cases").
 nlohmann::json cases_json(const std::vector<RaoCaseResult>& rs);
 
+/// A measured or published RAO point (`--reference exp.csv`, docs/formats.md "Experiment
+/// RAO CSV"): drawn as a point, never interpolated or extrapolated.
+struct ExperimentPoint {
+  int dof = kHeave;
+  double fn = 0.0, heading_deg = 180.0;
+  double lambda_over_l = 0.0;  ///< λ/L (from ω by deep-water dispersion when the file gives ω)
+  double amp = 0.0;            ///< heave z/ζ [m/m]; pitch and roll θ/(kζ) [-]
+  std::optional<double> phase_deg;
+  std::string label;
+};
+
+/// True when the CSV's header is the experiment format (a `lambda_over_l` or `omega_rad_s`
+/// column and no `speed_m_s`), false for the RAO-table format of buoyancy::RaoTable.
+bool is_experiment_csv(const std::filesystem::path& path);
+/// Reads an experiment CSV for a hull of length L [m]; throws Error("<file>: line <n>: <column>:
+/// <problem>").
+std::vector<ExperimentPoint> read_experiment_csv(const std::filesystem::path& path,
+                                                 double length_m);
+
+/// The sentences of the report's summary: per Froude number and heading, how physics and the
+/// linear model agree in heave and pitch amplitude and phase, where they differ most, and the
+/// mean absolute error of each model against experiment points of the same case.
+std::vector<std::string> agreement_summary(const std::vector<RaoCaseResult>& rs,
+                                           const std::vector<ExperimentPoint>& exp);
+
 /// Plots heave, pitch and roll RAO (rotations per unit wave slope) and phase against λ/L
 /// (physics as points, models as lines) into dir/rao_{heave,pitch,roll}.png and
 /// rao_phase_{heave,pitch,roll}.png (roll only when any model has it and it is not zero by
 /// symmetry: head or following seas only). Returns the files written.
+/// Also one figure per (Fn, heading), rao_case_fn<Fn>_mu<μ>.png: amplitude and phase of heave
+/// and pitch (and roll when not zero by symmetry) against λ/L with ω_e on the top axis, every
+/// model and the experiment points of that case.
 std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
                                                const std::vector<RaoCaseResult>& rs,
-                                               const std::string& title);
+                                               const std::string& title,
+                                               const std::vector<ExperimentPoint>& exp = {});
 
 /// True when every case is in head or following seas (μ 0° or 180°), where a port–starboard
 /// symmetric hull does not roll.
@@ -71,7 +100,8 @@ bool roll_zero_by_symmetry(const std::vector<RaoCaseResult>& rs);
 /// Self-contained HTML report: a summary (cases, convergence, notes, INCOMPLETE when
 /// run["incomplete"]), plots, the case table (scrolls in its box) (plots inlined as data URIs).
 void write_html_report(const std::filesystem::path& path, const std::vector<RaoCaseResult>& rs,
-                       const nlohmann::json& run, const std::vector<std::filesystem::path>& plots);
+                       const nlohmann::json& run, const std::vector<std::filesystem::path>& plots,
+                       const std::vector<ExperimentPoint>& exp = {});
 
 /// One-screen summary table.
 std::string summary_table(const std::vector<RaoCaseResult>& rs);

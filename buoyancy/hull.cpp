@@ -65,6 +65,62 @@ double non_negative(const ObjectReader& r, const std::string& key, double fallba
   return v;
 }
 
+// a list of numbers, each checked by ok (with its rule in words for the message)
+std::vector<double> number_list(const ObjectReader& r, const std::string& key, bool (*ok)(double),
+                                const char* rule) {
+  const auto& a = r.array(key);
+  if (a.empty()) r.fail(key, "expected a non-empty array of numbers");
+  std::vector<double> v;
+  for (const auto& x : a) {
+    if (!x.is_number()) r.fail(key, "expected an array of numbers");
+    v.push_back(x.get<double>());
+    if (!std::isfinite(v.back()) || !ok(v.back()))
+      r.fail(key, std::string("each value must be ") + rule + ", got " + std::to_string(v.back()));
+  }
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) r.fail(key, "values must be strictly ascending");
+  return v;
+}
+
+// "hydrodynamics": {"strip_theory": {...}} (docs/hulls.md, "Strip theory")
+StripTheorySettings strip_theory_settings(const nlohmann::json& j, const std::string& where) {
+  ObjectReader r(j, where);
+  StripTheorySettings s;
+  auto int_in = [&](const char* key, int fb, int lo, int hi) {
+    const int v = r.integer(key, fb);
+    if (v < lo || v > hi)
+      r.fail(key, "must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                      std::to_string(v));
+    return v;
+  };
+  s.stations = int_in("stations", s.stations, 4, 400);
+  s.panels = int_in("panels", s.panels, 4, 200);
+  s.frequencies = int_in("frequencies", s.frequencies, 4, 400);
+  if (r.has("froude_numbers") && r.has("speeds_m_s"))
+    r.fail("speeds_m_s", "give froude_numbers or speeds_m_s, not both");
+  if (r.has("froude_numbers"))
+    s.froude_numbers = number_list(
+        r, "froude_numbers", [](double v) { return v >= 0.0 && v < 1.0; }, "in [0, 1)");
+  if (r.has("speeds_m_s"))
+    s.speeds_m_s = number_list(
+        r, "speeds_m_s", [](double v) { return v >= 0.0 && v < 100.0; }, ">= 0");
+  if (r.has("headings_deg"))
+    s.headings_deg = number_list(
+        r, "headings_deg", [](double v) { return v >= 0.0 && v <= 180.0; }, "in [0, 180]");
+  if (r.has("omega_range_rad_s")) {
+    const auto w = number_list(
+        r, "omega_range_rad_s", [](double v) { return v > 0.0; }, "> 0");
+    if (w.size() != 2) r.fail("omega_range_rad_s", "expected [min, max]");
+    s.omega_range_rad_s = std::pair{w[0], w[1]};
+  }
+  s.viscous_roll_damping = r.boolean("viscous_roll_damping", s.viscous_roll_damping);
+  s.roll_amplitude_deg = positive(r, "roll_amplitude_deg", s.roll_amplitude_deg);
+  if (s.roll_amplitude_deg > 45.0)
+    r.fail("roll_amplitude_deg", "must be at most 45, got " + std::to_string(s.roll_amplitude_deg));
+  r.finish();
+  return s;
+}
+
 // a 6×6 matrix given as {"diagonal": [6]} or {"matrix": [[6]×6]} or directly as either array
 Eigen::Matrix<double, 6, 6> matrix6(const nlohmann::json& j, const std::string& where,
                                     bool need_psd_diag) {
@@ -361,7 +417,7 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
       if (kind == K::kStripTheory) {
         if (!hj.at(key).is_object()) d.fail(key, "expected an object of settings");
         hs.strip_theory_json = hj.at(key).dump();
-        (void)d.has(key);
+        hs.strip_theory = strip_theory_settings(hj.at(key), where + ": hydrodynamics.strip_theory");
       } else {
         std::filesystem::path p = d.string(key);
         if (p.is_relative()) p = base_dir / p;

@@ -55,6 +55,23 @@ struct RudderSpec {
   double stall_angle_rad = 0.61;  ///< [rad] (file: stall_angle_deg, default 35)
 };
 
+/// The settings of `"hydrodynamics": {"strip_theory": {...}}` (docs/hulls.md, "Strip theory"):
+/// what hydro::strip_theory computes for the hull. Unset values take defaults chosen from the
+/// hull's size by config/hydro/loader.h.
+struct StripTheorySettings {
+  int stations = 40;  ///< equal strips along the waterline
+  int panels = 20;    ///< panels on each half section
+  /// Froude numbers Fn = U/√(g L_wl); empty: 0, 0.1, 0.2, 0.3 (unless speeds_m_s is given)
+  std::vector<double> froude_numbers;
+  std::vector<double> speeds_m_s;    ///< forward speeds [m/s] instead of froude_numbers
+  std::vector<double> headings_deg;  ///< β [deg] in [0, 180], ascending; empty: 0 to 180 by 15
+  /// Wave-frequency range [rad/s]; unset: λ/L 0.25 to 6 (and the natural periods)
+  std::optional<std::pair<double, double>> omega_range_rad_s;
+  int frequencies = 40;  ///< points on each frequency axis
+  bool viscous_roll_damping = true;
+  double roll_amplitude_deg = 5.73;  ///< amplitude for Ikeda's equivalent linear damping
+};
+
 /// The hull file's "hydrodynamics" key: where its hydrodynamic database comes from
 /// (docs/formats.md). Resolved into a hydro::Database by config/hydro/loader.h.
 struct HydrodynamicsSpec {
@@ -65,8 +82,9 @@ struct HydrodynamicsSpec {
   /// The point the data refer to, hull frame [m] (WAMIT origin, Capytaine rotation centre);
   /// unset: on the design waterline (float_at_draft_m) above G, or G itself without a draft.
   std::optional<Eigen::Vector3d> reference_point_H;
-  int body = 1;                   ///< BEMIO body number (/bodyN)
-  std::string strip_theory_json;  ///< the strip_theory object, as JSON text (settings)
+  int body = 1;                      ///< BEMIO body number (/bodyN)
+  std::string strip_theory_json;     ///< the strip_theory object, as JSON text (settings)
+  StripTheorySettings strip_theory;  ///< the same, parsed
 };
 
 struct Hull {
@@ -98,7 +116,7 @@ struct Hull {
   /// kind 1 (platform) and domain 3 (surface) (SISO-REF-010); empty when not given (the
   /// --dis-type flag then applies; docs/interop.md).
   std::vector<int> dis_entity_type;
-  std::vector<std::string> warnings;     ///< from mesh validation and loading
+  std::vector<std::string> warnings;  ///< from mesh validation and loading
 
   /// The mesh in the body frame (origin at G).
   TriMesh mesh_B() const;

@@ -1,11 +1,15 @@
 #include "config/hydro/loader.h"
 
 #include <cmath>
+#include <cstdio>
 
+#include "buoyancy/hydrostatics.h"
 #include "config/hydro/bemio.h"
+#include "config/hydro/cache.h"
 #include "config/hydro/capytaine.h"
 #include "config/hydro/wamit.h"
 #include "core/error.h"
+#include "hydro/strip_theory.h"
 
 namespace seaway::config {
 
@@ -24,7 +28,85 @@ Eigen::Vector3d reference_offset(const buoyancy::Hull& hull) {
   return d;
 }
 
+hydro::StripTheoryOptions strip_theory_options(const buoyancy::Hull& hull, double g) {
+  const buoyancy::StripTheorySettings& s = hull.hydrodynamics.strip_theory;
+  hydro::StripTheoryOptions o;
+  o.stations = s.stations;
+  o.panels = s.panels;
+  o.gravity_m_s2 = g;
+  o.viscous_roll_damping = s.viscous_roll_damping;
+  o.roll_amplitude_rad = s.roll_amplitude_deg * M_PI / 180.0;
+  if (!s.speeds_m_s.empty()) {
+    o.speeds_m_s = s.speeds_m_s;
+    o.froude_numbers.clear();
+  } else {
+    o.froude_numbers =
+        s.froude_numbers.empty() ? std::vector<double>{0.0, 0.1, 0.2, 0.3} : s.froude_numbers;
+  }
+  if (s.headings_deg.empty()) {
+    for (int i = 0; i <= 12; ++i) o.headings_rad.push_back(M_PI * i / 12.0);
+  } else {
+    for (double h : s.headings_deg) o.headings_rad.push_back(h * M_PI / 180.0);
+  }
+  // the length that sets the frequencies: the hull's length overall (bounding box)
+  const double L = hull.extent_m().x();
+  const int n = s.frequencies;
+  double w_lo = 0.0, w_hi = 0.0;
+  if (s.omega_range_rad_s) {
+    w_lo = s.omega_range_rad_s->first;
+    w_hi = s.omega_range_rad_s->second;
+  } else {
+    // deep water ω = √(2π g / λ): λ/L 6 to 0.25 covers the RAO range λ/L 0.3–5 with margin
+    w_lo = std::sqrt(2.0 * M_PI * g / (6.0 * L));
+    w_hi = std::sqrt(2.0 * M_PI * g / (0.25 * L));
+    // and the natural periods of heave, roll and pitch, ω_n = √(C / (M + A)) with the usual
+    // added-mass orders A33 ≈ m, A44 ≈ 0.2 I44, A55 ≈ I55 (Journée & Massie 2001 ch. 6), from
+    // the hydrostatics at the calm-water equilibrium; a hull that does not float is left to
+    // strip theory's own message
+    try {
+      const auto eq = buoyancy::solve_equilibrium(hull.mesh_H, hull.mass_kg, hull.cg_H,
+                                                  hull.water_density_kg_m3, g);
+      const auto& h = eq.hydrostatics;
+      const double m = hull.mass_kg, rg = hull.water_density_kg_m3 * g;
+      const double c33 = rg * h.waterplane_area_m2;
+      const double c44 = rg * h.volume_m3 * h.gm_t_m, c55 = rg * h.volume_m3 * h.gm_l_m;
+      const double i44 = m * hull.gyradius_m.x() * hull.gyradius_m.x();
+      const double i55 = m * hull.gyradius_m.y() * hull.gyradius_m.y();
+      for (double wn : {std::sqrt(c33 / (2.0 * m)), c44 > 0 ? std::sqrt(c44 / (1.2 * i44)) : 0.0,
+                        std::sqrt(c55 / (2.0 * i55))}) {
+        if (!(wn > 0.0) || !std::isfinite(wn)) continue;
+        w_lo = std::min(w_lo, 0.7 * wn);
+        w_hi = std::max(w_hi, 1.5 * wn);
+      }
+    } catch (const Error&) {
+    }
+  }
+  if (!(w_hi > w_lo))
+    throw Error(hull.source +
+                ": hydrodynamics.strip_theory.omega_range_rad_s: max must exceed min");
+  // wave-frequency axis (excitation) uniform in ω; the radiation axis ω_e spans what the
+  // encounter reaches: down to half the lowest wave frequency (following seas, the kernel's
+  // low end) and up to ω + ω² U/g in head seas at the highest speed
+  double u_max = 0.0;
+  for (double u : o.speeds_m_s) u_max = std::max(u_max, u);
+  for (double fn : o.froude_numbers) u_max = std::max(u_max, fn * std::sqrt(g * L));
+  const double we_lo = 0.5 * w_lo, we_hi = w_hi + w_hi * w_hi * u_max / g;
+  for (int i = 0; i < n; ++i) {
+    o.wave_omegas_rad_s.push_back(w_lo + (w_hi - w_lo) * i / (n - 1));
+    o.omegas_rad_s.push_back(we_lo + (we_hi - we_lo) * i / (n - 1));
+  }
+  return o;
+}
+
 std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull) {
+  return load_hydrodynamics(hull, default_cache_dir(), [](const std::string& n) {
+    std::fprintf(stderr, "seaway: note: %s\n", n.c_str());
+  });
+}
+
+std::optional<hydro::Database> load_hydrodynamics(
+    const buoyancy::Hull& hull, const std::filesystem::path& cache_dir,
+    const std::function<void(const std::string&)>& note) {
   using K = buoyancy::HydrodynamicsSpec::Kind;
   const auto& hs = hull.hydrodynamics;
   if (hs.kind == K::kNone) return std::nullopt;
@@ -44,10 +126,14 @@ std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull) {
       case K::kBemio:
         db = read_bemio(hs.file, hs.body);
         break;
-      case K::kStripTheory:
-        throw Error(
-            "hydrodynamics: strip_theory: not available yet (hydro::strip_theory is "
-            "being written); use a wamit, capytaine or bemio file");
+      case K::kStripTheory: {
+        // computed about G in body axes already: no reference-point transform
+        const hydro::StripTheoryOptions o = strip_theory_options(hull, 9.81);
+        db = cached_database(
+            hull, o, cache_dir, [&] { return hydro::strip_theory(hull, o); }, note);
+        hydro::validate(db, hull.source + ": hydrodynamics.strip_theory");
+        return db;
+      }
       case K::kNone:
         break;
     }

@@ -3,16 +3,33 @@
 // G in body axes: reads the named file with its importer, then moves the data from their
 // reference point to G (hydro::transform_to_g). The reference point defaults to the design
 // waterline above G (a WAMIT body origin on the free surface), or G without a design draft.
+#include <filesystem>
+#include <functional>
 #include <optional>
+#include <string>
 
 #include "buoyancy/hull.h"
 #include "hydro/database.h"
+#include "hydro/strip_theory.h"
 
 namespace seaway::config {
 
 /// nullopt when the hull has no database (constant estimates). Throws Error naming the hull
-/// file and the database file on failure; strip_theory is "not available yet".
+/// file and the database file on failure. A strip_theory database is computed by
+/// hydro::strip_theory with strip_theory_options() and kept in the on-disk cache of
+/// config/hydro/cache.h (default_cache_dir(); notes on stderr).
 std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull);
+/// The same with an explicit cache directory (empty: no cache) and note sink.
+std::optional<hydro::Database> load_hydrodynamics(
+    const buoyancy::Hull& hull, const std::filesystem::path& cache_dir,
+    const std::function<void(const std::string&)>& note);
+
+/// The strip-theory options of the hull's "strip_theory" settings with their defaults
+/// (docs/hulls.md, "Strip theory"): Fn 0, 0.1, 0.2, 0.3; headings 0–180° by 15°; `frequencies`
+/// wave frequencies uniform over λ/L 6 to 0.25 (L the hull's length), widened to 0.7–1.5×
+/// the heave, roll and pitch natural frequencies; the radiation axis ω_e from half the lowest
+/// wave frequency to the highest head-sea encounter frequency at the highest speed.
+hydro::StripTheoryOptions strip_theory_options(const buoyancy::Hull& hull, double g_m_s2);
 
 /// p_P − p_G in body axes for the hull's reference point.
 Eigen::Vector3d reference_offset(const buoyancy::Hull& hull);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -68,11 +69,50 @@ TEST(CmdHydro, BundledHulmeFilesRegenerateIdentically) {
 
 TEST(CmdHydro, HullWithoutDatabaseIsOneLineAndWritesNothing) {
   const auto dir = seaway::testing::scratch_dir("cmd_hydro_bad");
-  const CliRun r = run("--hull wigley3 --out " + (dir / "o").string());
+  const CliRun r = run("--hull box_barge --out " + (dir / "o").string());
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.out.find("has no database"), std::string::npos) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
+// strip theory from the command line: the flags set the speeds, headings, frequencies and
+// stations; one WAMIT set per speed (a WAMIT file holds one speed). SEAWAY_CACHE_DIR=off: no
+// warm cache is used or left behind.
+TEST(CmdHydro, StripTheoryFlags) {
+  const auto dir = seaway::testing::scratch_dir("cmd_hydro_strip");
+  const std::string cmd = "SEAWAY_CACHE_DIR=off " + std::string(SEAWAY_BINARY) +
+                          " hydro --hull wigley3 --fn 0,0.2 --heading 90,180 --omega 2:10:6 "
+                          "--stations 8 --no-plots --json --out " +
+                          dir.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  ASSERT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["method"], "strip theory");
+  ASSERT_EQ(j["speeds_m_s"].size(), 2u);
+  EXPECT_NEAR(j["speeds_m_s"][1].get<double>(), 0.2 * std::sqrt(9.81 * 3.0), 0.02);
+  EXPECT_EQ(j["headings_deg"], nlohmann::json::array({90.0, 180.0}));
+  EXPECT_NEAR(j["excitation_omega_range_rad_s"][0].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(j["excitation_omega_range_rad_s"][1].get<double>(), 10.0, 1e-12);
+  for (const char* f : {"wigley3.1", "wigley3.3sc", "wigley3_fn0.200.1", "wigley3_fn0.200.3fk",
+                        "wigley3_coefficients.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+}
+
+TEST(CmdHydro, StripTheoryBadFlagsAreOneLine) {
+  const auto dir = seaway::testing::scratch_dir("cmd_hydro_strip_bad");
+  for (const std::string& args :
+       {std::string("--hull wigley3 --heading 0,200"), std::string("--hull wigley3 --fn 0.2,0.1"),
+        std::string("--hull wigley3 --omega 0:5:10"), std::string("--hull wigley3 --stations 2"),
+        std::string("--hull hemisphere --fn 0.1")}) {
+    const CliRun r = run(args + " --no-plots --out " + (dir / "o").string());
+    EXPECT_NE(r.rc, 0) << args;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o")) << args;
+  }
 }
 
 }  // namespace

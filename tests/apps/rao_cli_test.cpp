@@ -3,6 +3,7 @@
 // merge, the physics path on one case, --tolerance, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -98,6 +99,57 @@ TEST(RaoCli, BadInputIsOneClearLine) {
     EXPECT_NE(r.err.find(c.contains), std::string::npos) << c.args << "\n" << r.err;
   }
   EXPECT_FALSE(fs::exists(fs::path(out) / "cases.csv"));
+}
+
+// --reference in the experiment format (docs/formats.md): points with their label on the
+// per-case figure, the report's summary gives each model's mean absolute error at the points
+// (model interpolated linearly in λ/L between cases); points outside the sweep are counted in a
+// note and never compared. The closed-form heave values at λ/L 1.5, 2 (0.438, 0.660:
+// shared/reference/README.md) offset by 0.1 must give an error of exactly 0.100.
+TEST(RaoCli, ExperimentPointsAndTheirError) {
+  const std::string out = dir("exp");
+  const fs::path csv = fs::path(::testing::TempDir()) / "rao_cli_exp.csv";
+  {
+    std::ofstream f(csv);
+    f << "# test points\n"
+         "dof,fn,heading_deg,lambda_over_l,amplitude,phase_deg,label\n"
+         "heave,0,180,1.5,0.538,,tank A\n"
+         "heave,0,180,1.75,0.649,-10,tank A\n"
+         "heave,0,180,2,0.560,,tank A\n"
+         "heave,0,180,10,0.9,,tank A\n";
+  }
+  const auto r = run_seaway(
+      "rao --particulars L=100,B=20,T=6,CB=0.7 --no-physics --fn 0 --lambda-over-l 1,1.5,2,3 "
+      "--reference " +
+      csv.string() + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 of 4 points"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "rao_case_fn0.00_mu180.png"));
+  const std::string html = testing::slurp(out + "/report.html");
+  EXPECT_NE(html.find("closed_form heave against tank A: mean absolute error 0.100 over 3 points"),
+            std::string::npos)
+      << html.substr(0, 3000);
+  EXPECT_NE(html.find("<b>tank A</b> = experiment points"), std::string::npos);
+}
+
+TEST(RaoCli, BadExperimentFileIsOneLine) {
+  const fs::path csv = fs::path(::testing::TempDir()) / "rao_cli_exp_bad.csv";
+  for (const std::string& text : {std::string("dof,lambda_over_l,amp\nheave,1,0.5\n"),
+                                  std::string("dof,lambda_over_l,amplitude\nheave,1,x\n"),
+                                  std::string("dof,lambda_over_l,amplitude\nsurge,1,0.5\n"),
+                                  std::string("dof,lambda_over_l,amplitude\nheave,-1,0.5\n")}) {
+    {
+      std::ofstream f(csv);
+      f << text;
+    }
+    const auto r = run_seaway(
+        "rao --particulars L=100,B=20,T=6,CB=0.7 --no-physics --fn 0 --lambda-over-l 1,2 "
+        "--reference " +
+        csv.string() + " --out " + dir("exp_bad"));
+    EXPECT_NE(r.code, 0) << text;
+    EXPECT_NE(r.err.find(csv.filename().string()), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 }  // namespace

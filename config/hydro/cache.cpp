@@ -1,0 +1,280 @@
+#include "config/hydro/cache.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace seaway::config {
+
+namespace {
+
+// Bump when strip theory's algorithm or this file format changes: old entries then miss.
+constexpr const char* kFormat = "seaway-hydro-cache 1";
+constexpr const char* kAlgorithm = "strip_theory STF1970 rev 1";
+
+// FNV-1a, 64 bit (Fowler, Noll, Vo): a content hash for cache names, not for security
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= c[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void d(double v) {
+    if (v == 0.0) v = 0.0;  // −0 and +0 hash alike
+    bytes(&v, sizeof v);
+  }
+  void i(std::int64_t v) { bytes(&v, sizeof v); }
+  void s(const std::string& v) {
+    i(static_cast<std::int64_t>(v.size()));
+    bytes(v.data(), v.size());
+  }
+  void list(const std::vector<double>& v) {
+    i(static_cast<std::int64_t>(v.size()));
+    for (double x : v) d(x);
+  }
+};
+
+nlohmann::json mat(const hydro::Matrix6d& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) a.push_back(m(r, c));
+  return a;
+}
+nlohmann::json mats(const std::vector<hydro::Matrix6d>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& m : v) a.push_back(mat(m));
+  return a;
+}
+nlohmann::json vecc(const hydro::Vector6c& x) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i) a.push_back({x[i].real(), x[i].imag()});
+  return a;
+}
+nlohmann::json table(const std::vector<std::vector<hydro::Vector6c>>& t) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& row : t) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const auto& x : row) r.push_back(vecc(x));
+    a.push_back(r);
+  }
+  return a;
+}
+
+hydro::Matrix6d get_mat(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 36) throw std::runtime_error("expected 36 numbers");
+  hydro::Matrix6d m;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) m(r, c) = j.at(6 * r + c).get<double>();
+  return m;
+}
+std::vector<hydro::Matrix6d> get_mats(const nlohmann::json& j) {
+  std::vector<hydro::Matrix6d> v;
+  for (const auto& m : j) v.push_back(get_mat(m));
+  return v;
+}
+hydro::Vector6c get_vecc(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 6) throw std::runtime_error("expected 6 complex numbers");
+  hydro::Vector6c x;
+  for (int i = 0; i < 6; ++i) {
+    if (!j[i].is_array() || j[i].size() != 2) throw std::runtime_error("expected [re, im]");
+    x[i] = {j[i][0].get<double>(), j[i][1].get<double>()};
+  }
+  return x;
+}
+std::vector<std::vector<hydro::Vector6c>> get_table(const nlohmann::json& j) {
+  std::vector<std::vector<hydro::Vector6c>> t;
+  for (const auto& row : j) {
+    std::vector<hydro::Vector6c> r;
+    for (const auto& x : row) r.push_back(get_vecc(x));
+    t.push_back(std::move(r));
+  }
+  return t;
+}
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? std::string(v) : std::string();
+}
+
+std::string safe_name(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '-';
+  return o.empty() ? "hull" : o.substr(0, 40);
+}
+
+}  // namespace
+
+std::filesystem::path default_cache_dir() {
+  const std::string dir = env("SEAWAY_CACHE_DIR");
+  if (dir == "off") return {};
+  if (!dir.empty()) return dir;
+  if (const std::string x = env("XDG_CACHE_HOME"); !x.empty())
+    return std::filesystem::path(x) / "seaway";
+  if (const std::string h = env("HOME"); !h.empty())
+    return std::filesystem::path(h) / ".cache" / "seaway";
+  return {};
+}
+
+std::string strip_theory_cache_key(const buoyancy::Hull& hull, const hydro::StripTheoryOptions& o) {
+  Fnv f;
+  f.s(kFormat);
+  f.s(kAlgorithm);
+  // the mesh as the physics uses it (after the hull file's scale/offset/transform)
+  f.i(static_cast<std::int64_t>(hull.mesh_H.vertices.size()));
+  for (const auto& v : hull.mesh_H.vertices)
+    for (int k = 0; k < 3; ++k) f.d(v[k]);
+  f.i(static_cast<std::int64_t>(hull.mesh_H.triangles.size()));
+  for (const auto& t : hull.mesh_H.triangles)
+    for (auto k : t) f.i(k);
+  // mass properties and water
+  f.d(hull.mass_kg);
+  for (int k = 0; k < 3; ++k) f.d(hull.cg_H[k]);
+  for (int k = 0; k < 3; ++k) f.d(hull.gyradius_m[k]);
+  f.d(hull.water_density_kg_m3);
+  f.d(hull.design_draft_m.value_or(-1.0));
+  f.d(hull.drag.kinematic_viscosity_m2_s);  // Ikeda's friction component
+  // the resolved options
+  f.i(o.stations);
+  f.i(o.panels);
+  f.list(o.speeds_m_s);
+  f.list(o.froude_numbers);
+  f.list(o.headings_rad);
+  f.list(o.omegas_rad_s);
+  f.list(o.wave_omegas_rad_s);
+  f.d(o.gravity_m_s2);
+  f.i(o.excitation_grid);
+  f.d(o.min_encounter_fraction);
+  f.i(o.viscous_roll_damping ? 1 : 0);
+  f.d(o.roll_amplitude_rad);
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(f.h));
+  return b;
+}
+
+std::string database_to_json(const hydro::Database& db, const std::string& key) {
+  nlohmann::json j;
+  j["format"] = kFormat;
+  j["key"] = key;
+  j["method"] = static_cast<int>(db.method);
+  j["label"] = db.label;
+  j["source"] = db.source;
+  j["density_kg_m3"] = db.density_kg_m3;
+  j["gravity_m_s2"] = db.gravity_m_s2;
+  j["depth_m"] = std::isfinite(db.depth_m) ? nlohmann::json(db.depth_m) : nlohmann::json("inf");
+  j["omegas_rad_s"] = db.omegas_rad_s;
+  j["excitation_omegas_rad_s"] = db.excitation_omegas_rad_s;
+  j["headings_rad"] = db.headings_rad;
+  j["has_hydrostatic_stiffness"] = db.has_hydrostatic_stiffness;
+  j["hydrostatic_stiffness"] = mat(db.hydrostatic_stiffness);
+  j["warnings"] = db.warnings;
+  for (const auto& s : db.speeds) {
+    nlohmann::json sj;
+    sj["speed_m_s"] = s.speed_m_s;
+    sj["added_mass"] = mats(s.added_mass);
+    sj["damping"] = mats(s.damping);
+    sj["added_mass_inf"] = mat(s.added_mass_inf);
+    sj["damping_inf"] = mat(s.damping_inf);
+    sj["has_added_mass_zero"] = s.has_added_mass_zero;
+    sj["added_mass_zero"] = mat(s.added_mass_zero);
+    sj["viscous_damping"] = mats(s.viscous_damping);
+    sj["froude_krylov"] = table(s.froude_krylov);
+    sj["scattered"] = table(s.scattered);
+    j["speeds"].push_back(sj);
+  }
+  return j.dump() + "\n";
+}
+
+hydro::Database database_from_json(const std::string& text, const std::string& key,
+                                   const std::string& where) {
+  hydro::Database db;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.at("format").get<std::string>() != kFormat)
+      throw std::runtime_error("format is not '" + std::string(kFormat) + "'");
+    if (j.at("key").get<std::string>() != key)
+      throw std::runtime_error("key does not match the file name");
+    const int m = j.at("method").get<int>();
+    if (m < 0 || m > 3) throw std::runtime_error("method out of range");
+    db.method = static_cast<hydro::Method>(m);
+    db.label = j.at("label").get<std::string>();
+    db.source = j.at("source").get<std::string>();
+    db.density_kg_m3 = j.at("density_kg_m3").get<double>();
+    db.gravity_m_s2 = j.at("gravity_m_s2").get<double>();
+    db.depth_m = j.at("depth_m").is_string() ? std::numeric_limits<double>::infinity()
+                                             : j.at("depth_m").get<double>();
+    db.omegas_rad_s = j.at("omegas_rad_s").get<std::vector<double>>();
+    db.excitation_omegas_rad_s = j.at("excitation_omegas_rad_s").get<std::vector<double>>();
+    db.headings_rad = j.at("headings_rad").get<std::vector<double>>();
+    db.has_hydrostatic_stiffness = j.at("has_hydrostatic_stiffness").get<bool>();
+    db.hydrostatic_stiffness = get_mat(j.at("hydrostatic_stiffness"));
+    db.warnings = j.at("warnings").get<std::vector<std::string>>();
+    for (const auto& sj : j.at("speeds")) {
+      hydro::SpeedData s;
+      s.speed_m_s = sj.at("speed_m_s").get<double>();
+      s.added_mass = get_mats(sj.at("added_mass"));
+      s.damping = get_mats(sj.at("damping"));
+      s.added_mass_inf = get_mat(sj.at("added_mass_inf"));
+      s.damping_inf = get_mat(sj.at("damping_inf"));
+      s.has_added_mass_zero = sj.at("has_added_mass_zero").get<bool>();
+      s.added_mass_zero = get_mat(sj.at("added_mass_zero"));
+      s.viscous_damping = get_mats(sj.at("viscous_damping"));
+      s.froude_krylov = get_table(sj.at("froude_krylov"));
+      s.scattered = get_table(sj.at("scattered"));
+      db.speeds.push_back(std::move(s));
+    }
+  } catch (const std::exception& e) {
+    throw Error(where + ": not a sound cache entry: " + e.what());
+  }
+  if (db.speeds.empty()) throw Error(where + ": not a sound cache entry: no speeds");
+  hydro::validate(db, where);
+  return db;
+}
+
+hydro::Database cached_database(const buoyancy::Hull& hull, const hydro::StripTheoryOptions& opts,
+                                const std::filesystem::path& dir,
+                                const std::function<hydro::Database()>& compute,
+                                const std::function<void(const std::string&)>& note,
+                                CacheOutcome* outcome) {
+  CacheOutcome out;
+  if (dir.empty()) {
+    if (outcome) *outcome = out;
+    return compute();
+  }
+  const std::string key = strip_theory_cache_key(hull, opts);
+  out.file = dir / ("strip-" + safe_name(hull.name) + "-" + key + ".json");
+  out.state = CacheOutcome::State::kMiss;
+  std::error_code ec;
+  if (std::filesystem::exists(out.file, ec)) {
+    try {
+      hydro::Database db = database_from_json(read_file(out.file), key, out.file.string());
+      out.state = CacheOutcome::State::kHit;
+      if (outcome) *outcome = out;
+      return db;
+    } catch (const std::exception& e) {
+      note(std::string("hydro cache: ") + e.what() + "; recomputing");
+      out.state = CacheOutcome::State::kRecomputed;
+    }
+  }
+  hydro::Database db = compute();
+  try {
+    std::filesystem::create_directories(dir);
+    write_file_atomic(out.file, database_to_json(db, key));
+  } catch (const std::exception& e) {
+    note(std::string("hydro cache: cannot store ") + out.file.string() + ": " + e.what());
+  }
+  if (outcome) *outcome = out;
+  return db;
+}
+
+}  // namespace seaway::config
