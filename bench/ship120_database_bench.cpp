@@ -3,8 +3,8 @@
 // s = 10) at 200 Hz on one core, with its strip-theory database (state-space radiation memory
 // + scattered diffraction of the 32 components, engine/hydro_forces.h) against the same run
 // without a database (the baseline). The ratio = RTF with / RTF without; goal ≥ 0.9
-// (radiation must cost almost nothing). The database (assets/hulls/ship120.json's strip
-// theory settings) and its state-space fit are built once, outside the timing.
+// (radiation must cost almost nothing). The database (strip theory, default settings) and its
+// state-space fit are built once, outside the timing.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -36,8 +36,14 @@ std::shared_ptr<const ocean::WaveField> sea() {
   return f;
 }
 
+// ship120 with strip theory at its default settings (docs/hulls.md; the bundled file keeps its
+// Clarke manoeuvring derivatives and no database, see docs/benchmarks.md)
 const buoyancy::Hull& ship() {
-  static const buoyancy::Hull h = buoyancy::load_hull("ship120");
+  static const buoyancy::Hull h = [] {
+    buoyancy::Hull x = buoyancy::load_hull("ship120");
+    x.hydrodynamics.kind = buoyancy::HydrodynamicsSpec::Kind::kStripTheory;
+    return x;
+  }();
   return h;
 }
 
