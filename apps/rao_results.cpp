@@ -438,35 +438,49 @@ std::vector<std::string> agreement_summary(const std::vector<RaoCaseResult>& rs,
       // relative difference as the --tolerance check measures it: |phys − lin| over
       // max(lin, 0.1) in the shown units
       double worst = 0.0, worst_lol = 0.0, sum = 0.0, worst_ph = 0.0, worst_ph_lol = 0.0;
-      int n = 0;
+      double lin_max = 0.0, phys_max = 0.0, phys_max_lol = 0.0;
+      int n = 0, nph = 0;
       for (const auto* r : cs) {
         const auto &p = r->physics.amp[d], &l = r->linear.amp[d];
         if (!p || !l) continue;
         const double sc = d == kHeave ? 1.0 : r->c.k_rad_m;
         const double e = std::abs(*p - *l) / sc / std::max(*l / sc, 0.1);
+        lin_max = std::max(lin_max, *l / sc);
+        if (*p / sc > phys_max) phys_max = *p / sc, phys_max_lol = r->c.lambda_over_l;
         sum += e;
         ++n;
         if (e > worst) worst = e, worst_lol = r->c.lambda_over_l;
         const auto &pp = r->physics.phase_deg[d], &lp = r->linear.phase_deg[d];
         if (pp && lp && *l / sc > 0.05) {
           const double dp = std::abs(wrap180(*pp - *lp));
+          ++nph;
           if (dp > worst_ph) worst_ph = dp, worst_ph_lol = r->c.lambda_over_l;
         }
       }
       if (n == 0) continue;
       if (d == kRoll && worst < 1e-9) continue;
       any = true;
+      if (lin_max < 1e-6) {
+        std::snprintf(b, sizeof b,
+                      "%s: the linear model has none (zero by symmetry) but the physics reaches "
+                      "%.3g at λ/L %.2f; ",
+                      kRaoDofNames[d], phys_max, phys_max_lol);
+        sentence += b;
+        continue;
+      }
+      char ph[120] = "";
+      if (nph > 0)
+        std::snprintf(ph, sizeof ph, ", largest phase difference %.0f° (λ/L %.2f)", worst_ph,
+                      worst_ph_lol);
       if (worst <= 0.03)
         std::snprintf(b, sizeof b,
-                      "%s: physics and linear model agree within %.1f%% (mean %.1f%%), phase "
-                      "within %.0f°; ",
-                      kRaoDofNames[d], 100 * worst, 100 * sum / n, worst_ph);
+                      "%s: physics and linear model agree within %.1f%% (mean %.1f%%)%s; ",
+                      kRaoDofNames[d], 100 * worst, 100 * sum / n, ph);
       else
         std::snprintf(b, sizeof b,
-                      "%s: they differ by up to %.1f%% at λ/L %.2f (mean %.1f%%), phase by up to "
-                      "%.0f° at λ/L %.2f; ",
-                      kRaoDofNames[d], 100 * worst, worst_lol, 100 * sum / n, worst_ph,
-                      worst_ph_lol);
+                      "%s: physics and linear model differ by up to %.1f%% at λ/L %.2f (mean "
+                      "%.1f%%)%s; ",
+                      kRaoDofNames[d], 100 * worst, worst_lol, 100 * sum / n, ph);
       sentence += b;
     }
     // against experiment points of this case
@@ -545,6 +559,9 @@ std::vector<std::filesystem::path> write_case_plots(const std::filesystem::path&
       if (same_case(fn, hd, p))
         lo = std::min(lo, p.lambda_over_l), hi = std::max(hi, p.lambda_over_l);
     if (!(hi > lo)) lo *= 0.9, hi *= 1.1;  // a single case
+    const double pad = 0.03 * (hi - lo);   // so points at the ends are drawn whole
+    lo -= pad;
+    hi += pad;
     char head[300];
     std::snprintf(head, sizeof head, "%s — Fn %.2f, heading %.0f°", title.c_str(), fn, hd);
     std::ostringstream cmd;
