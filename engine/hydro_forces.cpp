@@ -1,7 +1,10 @@
 #include "engine/hydro_forces.h"
 
 #include <algorithm>
+#include <complex>
+#include <mutex>
 #include <optional>
+#include <vector>
 
 #include "engine/step.h"
 #include "hydro/scattered_excitation.h"
@@ -24,11 +27,23 @@ double clamp_speed(const hydro::Database& db, double U) {
 }
 
 struct RadiationState final : ElementState {
-  std::optional<hydro::RadiationMemory> memory;
-  std::optional<hydro::RadiationConvolution> convolution;
+  std::optional<hydro::RadiationMemory> memory, memory_u;
+  std::optional<hydro::RadiationConvolution> convolution, convolution_u;
   Vector6d mu = Vector6d::Zero();  // the memory wrench at the current time
   bool started = false;
-  Vector6d step(const Vector6d& nu) { return memory ? memory->step(nu) : convolution->step(nu); }
+  // the displacement-driven speed part: ζ = ∫ν' dt (trapezoid), input −U ζ
+  double U = 0.0, h = 0.0;
+  Vector6d zeta = Vector6d::Zero(), prev = Vector6d::Zero();
+  Vector6d step(const Vector6d& nu) {
+    Vector6d out = memory ? memory->step(nu) : convolution->step(nu);
+    if (memory_u || convolution_u) {
+      if (started) zeta += 0.5 * h * (prev + nu);
+      prev = nu;
+      const Vector6d u = -U * zeta;
+      out += memory_u ? memory_u->step(u) : convolution_u->step(u);
+    }
+    return out;
+  }
 };
 
 struct DiffractionState final : ElementState {
@@ -37,12 +52,54 @@ struct DiffractionState final : ElementState {
 
 }  // namespace
 
+// The fitted radiation of one (database, speed, kinematic speed, convolution) within the process:
+// building it (kernel sampling and the Hankel-SVD fits) is the expensive part of a vessel, and
+// the RAO sweep and the regress catalogue build the same vessel many times. Keyed by the
+// database's address and held with a weak pointer, so a freed database never matches.
+static std::shared_ptr<const FittedRadiation> fitted_radiation(
+    const std::shared_ptr<const hydro::Database>& db, double u, double U, bool convolution) {
+  struct Entry {
+    std::weak_ptr<const hydro::Database> db;
+    const hydro::Database* key;
+    double u, U;
+    bool convolution;
+    std::shared_ptr<const FittedRadiation> fit;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::erase_if(cache, [](const Entry& e) { return e.db.expired(); });
+    for (const Entry& e : cache)
+      if (e.key == db.get() && e.u == u && e.U == U && e.convolution == convolution) return e.fit;
+  }
+  auto f = std::make_shared<FittedRadiation>();
+  // the memory in body axes: A(∞) and the database's B(∞, U) act directly (see add_wrench),
+  // the memory holds the rest. With zero speed in the data (strip theory), the zero-speed
+  // kernel on ν' plus the displacement-driven speed part (hydro::displacement_radiation);
+  // otherwise the kernel of hydro::body_axes_radiation on ν'.
+  f->displacement = U > 0.0 && u > 0.0 && db->speeds.front().speed_m_s == 0.0;
+  if (f->displacement) {
+    f->kernel = hydro::radiation_kernel(*db, 0.0);
+    if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, db.get(), 0.0);
+    const hydro::Database part = hydro::displacement_radiation(*db, u, U);
+    f->kernel_u = hydro::radiation_kernel(part, u);
+    if (!convolution) f->ss_u = hydro::fit_state_space(f->kernel_u, {}, &part, u);
+  } else {
+    const hydro::Database body = hydro::body_axes_radiation(*db, u, U);
+    f->kernel = hydro::radiation_kernel(body, u);
+    if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, &body, u);
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.push_back(Entry{db, db.get(), u, U, convolution, f});
+  return f;
+}
+
 RadiationElement::RadiationElement(std::shared_ptr<const hydro::Database> db, double U,
                                    double substep_s, bool convolution)
-    : db_(std::move(db)), h_(substep_s), convolution_(convolution) {
+    : db_(std::move(db)), h_(substep_s), convolution_(convolution), U_(U) {
   const double u = clamp_speed(*db_, U);
-  kernel_ = hydro::radiation_kernel(*db_, u);
-  if (!convolution_) ss_ = hydro::fit_state_space(kernel_, {}, db_.get(), u);
+  fit_ = fitted_radiation(db_, u, U, convolution_);
   a_inf_ = hydro::added_mass_inf_at(*db_, u, hold_speed());
   b_inf_ = hydro::damping_inf_at(*db_, u, hold_speed());
 }
@@ -54,22 +111,32 @@ void RadiationElement::contribute_added_mass(Matrix6d& A) const {
 std::unique_ptr<ElementState> RadiationElement::make_state(const VesselDef&) const {
   auto s = std::make_unique<RadiationState>();
   if (convolution_)
-    s->convolution.emplace(kernel_, h_);
+    s->convolution.emplace(fit_->kernel, h_);
   else
-    s->memory.emplace(ss_, h_);
+    s->memory.emplace(fit_->ss, h_);
+  if (fit_->displacement) {
+    s->U = U_;
+    s->h = h_;
+    if (convolution_)
+      s->convolution_u.emplace(fit_->kernel_u, h_);
+    else
+      s->memory_u.emplace(fit_->ss_u, h_);
+  }
   return s;
 }
 
 void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementState* state,
                                   BodyWrench& acc) const {
   auto& s = *static_cast<RadiationState*>(state);
-  Vector6d nu;
-  nu << in.v_B, in.w_B;
+  const Vector6d nu = perturbation(in);
   if (!s.started) {  // the memory starts from rest at the first substep: record ν(t₀)
     s.mu = s.step(nu);
     s.started = true;
   }
-  // −B(∞) ν + μ(t), μ = −∫K ν dτ (the memory's wrench carries its sign)
+  // −B(∞, U) ν' + μ(t), μ = −∫K^B ν' dτ (the memory's wrench carries its sign). With the
+  // preconditioner's −A(∞) a_G (a_G = G's acceleration in body axes = ν̇ + ω × v) this is the
+  // body-axes radiation −A(∞) ν̇ − B^B(∞) ν' − ∫K^B ν' exactly to first order: A(∞)(ω × v)
+  // linearised about v = U x̂ is −(B(∞) − B^B(∞)) ν (docs/physics.md).
   const Vector6d f = -b_inf_ * nu + s.mu;
   acc.force_B += f.head<3>();
   acc.torque_B += f.tail<3>();
@@ -78,9 +145,33 @@ void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementStat
 void RadiationElement::advance(const ForceInput& in, ElementState* state) const {
   auto& s = *static_cast<RadiationState*>(state);
   if (!s.started) return;
+  s.mu = s.step(perturbation(in));
+}
+
+Eigen::Matrix<double, 6, 1> RadiationElement::perturbation(const ForceInput& in) const {
+  // ν' = ν − U x̂: body-axis velocity less the steady forward speed (the perturbation the
+  // coefficients act on; the steady speed itself is no radiation velocity)
   Vector6d nu;
   nu << in.v_B, in.w_B;
-  s.mu = s.step(nu);
+  nu(0) -= U_;
+  return nu;
+}
+
+Eigen::Matrix<std::complex<double>, 6, 6> RadiationElement::memory_response(double w) const {
+  using M6c = Eigen::Matrix<std::complex<double>, 6, 6>;
+  const std::complex<double> iw(0.0, w);
+  auto response = [&](const hydro::RadiationKernel& k, const hydro::StateSpaceRadiation& ss) {
+    if (convolution_)
+      return M6c((hydro::damping_from_kernel(k, w) - k.damping_inf).cast<std::complex<double>>() +
+                 iw * (hydro::added_mass_from_kernel(k, w) - k.added_mass_inf)
+                          .cast<std::complex<double>>());
+    return M6c((ss.damping(w) - ss.damping_inf).cast<std::complex<double>>() +
+               iw * (ss.added_mass(w) - ss.added_mass_inf).cast<std::complex<double>>());
+  };
+  M6c r = response(fit_->kernel, fit_->ss);
+  // the speed part is driven by −U ζ = −U ν'/(iω): its wrench −K̂_P (−U/(iω)) ν'
+  if (fit_->displacement) r -= (U_ / iw) * response(fit_->kernel_u, fit_->ss_u);
+  return r;
 }
 
 bool has_scattered_excitation(const hydro::Database& db) {

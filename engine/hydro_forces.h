@@ -2,14 +2,19 @@
 // Force elements of a hull with a hydrodynamic database (hydro/database.h; docs/physics.md §8,
 // "Time domain"): the Cummins (1962) radiation force and the scattered wave excitation.
 //
-// RadiationElement:  F_r = −A(∞) ν̇ − B(∞) ν − ∫₀ᵗ K(t − τ) ν(τ) dτ      (body axes, about G)
+// RadiationElement:  F_r = −A(∞) a_G − B(∞, U) ν' − ∫₀ᵗ K^B(t − τ) ν'(τ) dτ   (body axes, G)
+//   ν' = (v_B − U x̂, ω_B), a_G = G's acceleration in body axes (ν̇ + ω × v).
 //   - A(∞) replaces the hull's constant added mass in the implicit preconditioner
 //     M (M + A)⁻¹ (contribute_added_mass): never a differentiated acceleration.
-//   - The memory integral by the state-space realisation of K (hydro/state_space.h; state
-//     allocated in make_state, advanced in advance() from the body velocity after each
-//     substep, exact for ν linear over the substep), or by direct convolution (the reference,
-//     hydro::RadiationConvolution) when asked.
-//   - B(∞) ≠ 0 (forward speed) as a constant linear damping.
+//   - K^B: the kernel of the database re-expressed for body-axis velocities
+//     (hydro::body_axes_radiation; at U = 0 the database itself). With the preconditioner's
+//     A(∞)(ω × v) and B(∞, U) on ν' this reproduces the database's seakeeping-frame A(ω, U),
+//     B(ω, U) to first order, without counting the speed terms twice (docs/physics.md, "Time
+//     domain at forward speed").
+//   - The memory integral by the state-space realisation of K^B (hydro/state_space.h; state
+//     allocated in make_state, advanced in advance() from ν' after each substep, exact for ν'
+//     linear over the substep), or by direct convolution (the reference,
+//     hydro::RadiationConvolution) when asked. Kernel and fit are memoised per process.
 //   - The database at the vessel's speed U (interpolated; the nearest speed outside the data).
 //   Linear radiation about the mean position and heading: body axes are used as the
 //   equilibrium axes (valid for small angular motions).
@@ -17,6 +22,7 @@
 //   over the wave field's components at the vessel's current position and heading; ONLY the
 //   scattered part (the nonlinear Froude–Krylov and hydrostatic pressure is the pressure
 //   element). Rebuilt on a sea-state change (rebind).
+#include <complex>
 #include <memory>
 
 #include "engine/force_element.h"
@@ -25,6 +31,15 @@
 #include "hydro/state_space.h"
 
 namespace seaway::engine {
+
+/// The kernel and its state-space fit of one (database, speed): memoised per process.
+struct FittedRadiation {
+  hydro::RadiationKernel kernel;  ///< on ν' (zero-speed kernel when `displacement`)
+  hydro::StateSpaceRadiation ss;
+  bool displacement = false;        ///< the speed part is a displacement-driven memory
+  hydro::RadiationKernel kernel_u;  ///< K_P (hydro::displacement_radiation), input −U ζ
+  hydro::StateSpaceRadiation ss_u;
+};
 
 class RadiationElement final : public ForceElement {
  public:
@@ -37,14 +52,25 @@ class RadiationElement final : public ForceElement {
   void add_wrench(const ForceInput& in, VesselData& vessel, ElementState* state,
                   BodyWrench& acc) const override;
   void advance(const ForceInput& in, ElementState* state) const override;
-  const hydro::StateSpaceRadiation& state_space() const { return ss_; }
+  const hydro::StateSpaceRadiation& state_space() const { return fit_->ss; }
+  const FittedRadiation& fit() const { return *fit_; }
+  /// The memory's total frequency response on ν', K̂(ω) (the memory wrench is −K̂ ν'), from the
+  /// fitted state spaces (or the sampled kernels with the convolution).
+  Eigen::Matrix<std::complex<double>, 6, 6> memory_response(double omega_rad_s) const;
+  const hydro::RadiationKernel& kernel() const { return fit_->kernel; }
+  /// A(∞, U) (into the preconditioner) and the database's B(∞, U) (on ν').
+  const Matrix6d& added_mass_inf() const { return a_inf_; }
+  const Matrix6d& damping_inf() const { return b_inf_; }
+  double speed_m_s() const { return U_; }
+  /// ν' = (v_B − U x̂, ω_B): the velocity radiation acts on.
+  Eigen::Matrix<double, 6, 1> perturbation(const ForceInput& in) const;
 
  private:
   std::shared_ptr<const hydro::Database> db_;
   double h_;
   bool convolution_;
-  hydro::RadiationKernel kernel_;
-  hydro::StateSpaceRadiation ss_;
+  double U_;
+  std::shared_ptr<const FittedRadiation> fit_;
   Matrix6d a_inf_, b_inf_;
 };
 

@@ -93,6 +93,65 @@ std::vector<double> kernel_from_damping(const std::vector<double>& om, const std
   return K;
 }
 
+Database body_axes_radiation(const Database& db, double U, double Uk) {
+  // the transform of hydro/radiation_kernel.h (docs/physics.md, "Time domain at forward speed")
+  const InterpolationOptions io;
+  Database out;
+  out.method = db.method;
+  out.label = db.label + " (body axes)";
+  out.source = db.source;
+  out.density_kg_m3 = db.density_kg_m3;
+  out.gravity_m_s2 = db.gravity_m_s2;
+  out.depth_m = db.depth_m;
+  out.omegas_rad_s = db.omegas_rad_s;
+  out.excitation_omegas_rad_s = db.excitation_omegas_rad_s;
+  out.headings_rad = db.headings_rad;
+  SpeedData sd;
+  sd.speed_m_s = U;
+  auto transform = [Uk](const Matrix6d& A, const Matrix6d& B, double w, Matrix6d& Ab,
+                        Matrix6d& Bb) {
+    Ab = A;
+    Bb = B;
+    const double q = std::isfinite(w) ? Uk / (w * w) : 0.0;  // U/ω²
+    // column 4 (pitch) from column 2 (heave), column 5 (yaw) from column 1 (sway)
+    Ab.col(4) += q * B.col(2);
+    Bb.col(4) -= Uk * A.col(2);
+    Ab.col(5) -= q * B.col(1);
+    Bb.col(5) += Uk * A.col(1);
+  };
+  for (double w : db.omegas_rad_s) {
+    const Radiation r = radiation_at(db, w, U, io);
+    Matrix6d a, b;
+    transform(r.added_mass, r.damping, w, a, b);
+    sd.added_mass.push_back(a);
+    sd.damping.push_back(b);
+  }
+  transform(added_mass_inf_at(db, U, io), damping_inf_at(db, U, io), INFINITY, sd.added_mass_inf,
+            sd.damping_inf);
+  out.speeds.push_back(sd);
+  return out;
+}
+
+Database displacement_radiation(const Database& db, double U, double Uk) {
+  SEAWAY_CHECK(Uk > 0 && !db.speeds.empty() && db.speeds.front().speed_m_s == 0.0,
+               "displacement_radiation: needs U > 0 and zero speed in the data");
+  const InterpolationOptions io;
+  Database out = body_axes_radiation(db, U, Uk);
+  out.label = db.label + " (speed part, displacement-driven)";
+  SpeedData& sd = out.speeds.front();
+  for (std::size_t k = 0; k < db.omegas_rad_s.size(); ++k) {
+    const double w = db.omegas_rad_s[k];
+    const Radiation r0 = radiation_at(db, w, 0.0, io);
+    const Matrix6d a = -(sd.damping[k] - r0.damping) / Uk;               // a_P
+    const Matrix6d b = w * w * (sd.added_mass[k] - r0.added_mass) / Uk;  // b_P
+    sd.added_mass[k] = a;
+    sd.damping[k] = b;
+  }
+  sd.added_mass_inf = -(sd.damping_inf - damping_inf_at(db, 0.0, io)) / Uk;  // a_P(∞)
+  sd.damping_inf.setZero();  // b_P(∞) = 0: the sectional damping vanishes at ω → ∞
+  return out;
+}
+
 RadiationKernel radiation_kernel(const Database& db, double U, const KernelOptions& o) {
   InterpolationOptions io;
   const Matrix6d binf = damping_inf_at(db, U, io);

@@ -37,6 +37,34 @@ struct RadiationKernel {
 RadiationKernel radiation_kernel(const Database& db, double speed_m_s,
                                  const KernelOptions& opts = {});
 
+/// The database's radiation at speed U re-expressed for BODY-axis velocities (one speed, the
+/// same ω_e axis; docs/physics.md, "Time domain at forward speed"). A forward-speed database
+/// (strip theory, or BEM with the uniform-stream m-terms m₅ = n₃, m₆ = −n₂) defines A(ω, U),
+/// B(ω, U) for displacements ξ of the frame moving steadily at U (seakeeping frame). With
+/// T = A − iB/ω the pitch and yaw radiation potentials are Ψ₅ = Ψ₅⁰ − (iU/ω) Ψ₃ and
+/// Ψ₆ = Ψ₆⁰ + (iU/ω) Ψ₂ (the speed part of the body condition), i.e. T_j5 = T^B_j5 − (iU/ω) T_j3,
+/// T_j6 = T^B_j6 + (iU/ω) T_j2, where T^B acts on the body-axis velocity ν, whose heave and
+/// sway already carry the angle terms (x fwd, y port, z up: w_B = ż + Uθ, v_B = ẏ − Uψ). So
+///   A^B_j5 = A_j5 + U B_j3/ω²,  B^B_j5 = B_j5 − U A_j3,
+///   A^B_j6 = A_j6 − U B_j2/ω²,  B^B_j6 = B_j6 + U A_j2,   (j = 1…6; other columns unchanged)
+/// and at ω = ∞: A^B(∞) = A(∞), B^B_j5(∞) = B_j5(∞) − U A_j3(∞), B^B_j6(∞) = B_j6(∞) + U A_j2(∞).
+/// kinematic_speed_m_s is the U of the kinematics (the vessel's); coefficients at speed_m_s
+/// (the database's, interpolated). Viscous damping and excitation are not carried.
+Database body_axes_radiation(const Database& db, double speed_m_s, double kinematic_speed_m_s);
+
+/// The speed part of the body-axes radiation as a displacement-driven operator (docs/physics.md,
+/// "Time domain at forward speed"). In body axes the forward-speed terms are all on the force
+/// side (the −U∂ₓ of the pressure): T^B(ω, U) = T(ω, 0) + (iU/ω) P(ω), exactly linear in U, so
+/// the radiation force is the zero-speed one on ν' plus U P(ω) ν' = U a_P(∞) ν' +
+/// U K̂_P(ω) ζ with ζ = ∫ν' dt and K̂_P = b_P + iω(a_P − a_P(∞)) — a memory driven by the
+/// displacement, whose damping b_P vanishes at ω → 0 and ∞ (for strip theory P₅₃ = T₃₃ at zero
+/// speed: b_P = B₃₃⁰, the heave operator on U θ), so its kernel is as well behaved as the
+/// zero-speed one. From the database at U and at U = 0:
+///   a_P = −(B^B(ω, U) − B(ω, 0))/U,   b_P = ω² (A^B(ω, U) − A(ω, 0))/U,
+/// returned as a one-speed database (added_mass a_P, damping b_P; A(∞) = a_P(∞), B(∞) = 0).
+/// Needs U > 0 and a zero speed in the data.
+Database displacement_radiation(const Database& db, double speed_m_s, double kinematic_speed_m_s);
+
 /// K(t) for one coupling from (ω_k, B_k − B∞) samples, the tail exponent n above ω_max,
 /// at each t of ts. Exact for piecewise-linear B.
 std::vector<double> kernel_from_damping(const std::vector<double>& omegas,
