@@ -4,9 +4,29 @@
 
 namespace seaway::hydro {
 
+namespace {
+
+// The panel forces the time domain applies to a hull WITH a database (engine/step.cpp:
+// VesselDef): pressure (Froude–Krylov + hydrostatics), skin friction and the quadratic part
+// of the hull damping only — the per-panel pressure drag and the hull file's linear damping
+// stood in for radiation and are off (WorldOptions::database_pressure_drag = false, the
+// default). The linearisation must be of the same forces, or the linear model would count
+// the hull file's damping estimates on top of the database's radiation damping.
+buoyancy::Hull panel_hull(const buoyancy::Hull& hull, const Database* db) {
+  buoyancy::Hull h = hull;
+  if (!db) return h;
+  h.linear_damping.setZero();
+  h.drag.linear_pressure_pa_s_m = 0.0;
+  h.drag.cd_pressure = 0.0;
+  h.drag.cd_suction = 0.0;
+  return h;
+}
+
+}  // namespace
+
 LinearModel::LinearModel(const buoyancy::Hull& hull, const Database* db, double U,
                          const LinearModelOptions& opts)
-    : panel_(hull, U, opts.panel), db_(db), U_(U), opts_(opts) {
+    : hull_(panel_hull(hull, db)), panel_(hull_, U, opts.panel), db_(db), U_(U), opts_(opts) {
   if (db_) validate(*db_, db_->source.empty() ? db_->label : db_->source);
 }
 

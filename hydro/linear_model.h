@@ -4,7 +4,9 @@
 // M, C, F_FK and B_visc from buoyancy::LinearModel (the linearised panel forces: hydrostatic
 // stiffness from the mesh, Froude–Krylov pressure over the mean wetted surface plus the drag
 // driven by the orbital velocity, and the linearised panel and hull damping — the viscous
-// part), A(ω_e), B(ω_e) (radiation, interpolated at the encounter frequency and speed) and
+// part — of exactly the forces the time domain applies: with a database, skin friction and
+// the quadratic hull damping, not the per-panel pressure drag nor the hull file's linear
+// damping estimates, which stood in for radiation), A(ω_e), B(ω_e) (radiation, interpolated at the encounter frequency and speed) and
 // F_sc(ω, β, U) from the database, plus the database's own equivalent viscous damping when it
 // has one. Without a database (Method::kConstantEstimate) it is buoyancy::LinearModel.
 // Phases are leads over the wave elevation at G; axes world-aligned with the hull along +x.
@@ -38,6 +40,9 @@ class LinearModel {
   const buoyancy::LinearModel& panel_model() const { return panel_; }
 
  private:
+  /// The hull the panel forces are linearised for (without a database: the hull itself; with
+  /// one: without the pressure drag and linear hull damping the time domain then leaves out).
+  buoyancy::Hull hull_;
   buoyancy::LinearModel panel_;
   const Database* db_;
   double U_;

@@ -164,18 +164,18 @@ RadiationKernel radiation_kernel(const Database& db, double U, const KernelOptio
   // B at the data's frequencies, at speed U
   std::vector<Matrix6d> B(om.size());
   for (std::size_t k = 0; k < om.size(); ++k) B[k] = radiation_at(db, om[k], U, io).damping;
-  // a long provisional grid, cut where the kernel has died out
+  // the kernel's length: where every coupling has died out (|K| < 1e-3 max|K| for good), found
+  // on a coarse provisional grid (step 16 dt = 2π/ω_max, one period of the fastest content)
+  // over a long span; the samples at dt are then computed only up to that time (plus margin),
+  // and the cut applied to them exactly as on a full grid
   const double T0 = o.duration_s > 0 ? o.duration_s : std::max(60.0, 40.0 * 2 * M_PI / om.front());
-  const std::size_t N = static_cast<std::size_t>(std::ceil(T0 / rk.dt_s)) + 1;
-  std::vector<double> ts(N);
-  for (std::size_t k = 0; k < N; ++k) ts[k] = k * rk.dt_s;
-  rk.K.assign(N, Matrix6d::Zero());
-  rk.active.setConstant(false);
-  double kmax = 0.0;
   // couplings below 1e-9 of the largest |B − B∞| are round-off (e.g. of the move to G): none
   double ball = 0;
   for (std::size_t k = 0; k < om.size(); ++k)
     ball = std::max(ball, (B[k] - binf).cwiseAbs().maxCoeff());
+  rk.active.setConstant(false);
+  std::vector<std::vector<double>> bbs(36);
+  std::vector<double> tails(36, 3.0);
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       std::vector<double> bb(om.size());
@@ -186,17 +186,49 @@ RadiationKernel radiation_kernel(const Database& db, double U, const KernelOptio
       }
       if (bmax <= 1e-9 * ball) continue;
       rk.active(i, j) = true;
-      const std::vector<double> kk =
-          kernel_from_damping(om, bb, fit_tail_exponent(om, bb), o.omega_cut_factor * wmax, ts);
-      for (std::size_t k = 0; k < N; ++k) {
-        rk.K[k](i, j) = kk[k];
-        kmax = std::max(kmax, std::abs(kk[k]));
-      }
+      tails[6 * i + j] = fit_tail_exponent(om, bb);
+      bbs[6 * i + j] = std::move(bb);
     }
-  if (o.duration_s <= 0 && kmax > 0) {
+  auto sample = [&](const std::vector<double>& ts, std::vector<Matrix6d>& K) {
+    K.assign(ts.size(), Matrix6d::Zero());
+    double kmax = 0.0;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        if (!rk.active(i, j)) continue;
+        const std::vector<double> kk = kernel_from_damping(om, bbs[6 * i + j], tails[6 * i + j],
+                                                           o.omega_cut_factor * wmax, ts);
+        for (std::size_t k = 0; k < ts.size(); ++k) {
+          K[k](i, j) = kk[k];
+          kmax = std::max(kmax, std::abs(kk[k]));
+        }
+      }
+    return kmax;
+  };
+  auto last_alive = [](const std::vector<Matrix6d>& K, double kmax) {
     std::size_t last = 1;
-    for (std::size_t k = 0; k < N; ++k)
-      if (rk.K[k].cwiseAbs().maxCoeff() > 1e-3 * kmax) last = k;
+    for (std::size_t k = 0; k < K.size(); ++k)
+      if (K[k].cwiseAbs().maxCoeff() > 1e-3 * kmax) last = k;
+    return last;
+  };
+  std::size_t N = static_cast<std::size_t>(std::ceil(T0 / rk.dt_s)) + 1;
+  if (o.duration_s <= 0) {
+    const std::size_t stride = 16, Nc = (N - 1) / stride + 1;
+    std::vector<double> tc(Nc);
+    for (std::size_t k = 0; k < Nc; ++k) tc[k] = double(k * stride) * rk.dt_s;
+    std::vector<Matrix6d> Kc;
+    const double kmax_c = sample(tc, Kc);
+    if (kmax_c > 0) {
+      // the fine grid up to the coarse estimate with margin (the fine cut below keeps
+      // last + last/5 + 2 samples, so cover that)
+      const std::size_t lc = (last_alive(Kc, kmax_c) + 2) * stride;
+      N = std::min(N, lc + lc / 5 + 4);
+    }
+  }
+  std::vector<double> ts(N);
+  for (std::size_t k = 0; k < N; ++k) ts[k] = double(k) * rk.dt_s;
+  const double kmax = sample(ts, rk.K);
+  if (o.duration_s <= 0 && kmax > 0) {
+    const std::size_t last = last_alive(rk.K, kmax);
     const std::size_t keep = std::min(N, last + last / 5 + 2);
     rk.K.resize(keep);
   }
