@@ -21,6 +21,22 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
                         o.restraint_damping_ratio);
 }
 
+Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOptions& o, double U,
+                           const hydro::Database* db) {
+  Restraint r = towing_restraint(hull, we, o);
+  if (!db || !(U > 0.0) || db->speeds.empty()) return r;
+  hydro::InterpolationOptions io;
+  io.hold_speed = true;
+  double k = U * hydro::damping_inf_at(*db, U, io)(5, 1);  // N ⊃ U B₆₂ ψ
+  if (db->speeds.front().speed_m_s == 0.0) {
+    for (double w : db->omegas_rad_s)
+      k = std::max(k, U * (hydro::radiation_at(*db, w, U, io).damping(5, 1) -
+                           hydro::radiation_at(*db, w, 0.0, io).damping(5, 1)));
+  }
+  r.stiffness(5) += 2.0 * std::max(0.0, k);
+  return r;
+}
+
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
                              const TowingOptions& o) {
   const double g = 9.81;
@@ -58,8 +74,9 @@ TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
   p0.R_WB = R0;
   buoyancy::Twist t0;
   t0.v_WB = Eigen::Vector3d(c.speed_m_s, 0, 0);
-  const int v = world.add_vessel(hull, hull.name, p0, t0, hydro::load_database(hull));
-  const Restraint rs = towing_restraint(hull, we, o);
+  const auto db = hydro::load_database(hull);
+  const int v = world.add_vessel(hull, hull.name, p0, t0, db);
+  const Restraint rs = towing_restraint(hull, we, o, c.speed_m_s, db.get());
   const double U = c.speed_m_s;
   // the carriage also pulls with the calm-water resistance at U (feed-forward), so the soft
   // surge spring carries no steady load and G stays at the carriage's position

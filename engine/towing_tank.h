@@ -13,6 +13,7 @@
 
 #include "buoyancy/hull.h"
 #include "engine/restraint.h"
+#include "hydro/database.h"
 
 namespace seaway::engine {
 
@@ -48,6 +49,15 @@ struct TowingResult {
 /// restraint_period_factor encounter periods — what the linear model must add for consistency.
 Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
                            const TowingOptions& opts = {});
+
+/// The same, for a hull with a hydrodynamic database towed at U: the yaw spring also holds the
+/// radiation's destabilising yaw moment at speed, which the soft spring alone cannot (the
+/// Munk-like N = U (B₆₂(ω, U) − B₆₂(ω, 0)) ψ of v_B ⊃ −Uψ; for strip theory U² A₂₂(ω), up to
+/// ~7× the soft yaw spring for Wigley III at Fn 0.3): twice its largest value over the data's
+/// ω is added (U·B₆₂(∞, U) without zero speed in the data). Sway and yaw decouple from heave
+/// and pitch in head seas, so this changes no head-sea heave or pitch of the linear model.
+Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
+                           const TowingOptions& opts, double speed_m_s, const hydro::Database* db);
 
 /// Runs one case. Throws seaway::Error on ω_e ≤ 0.
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,

@@ -6,11 +6,11 @@
 // driven by the orbital velocity, and the linearised panel and hull damping — the viscous
 // part — of exactly the forces the time domain applies: with a database, skin friction and
 // the quadratic hull damping, not the per-panel pressure drag nor the hull file's linear
-// damping estimates, which stood in for radiation), A(ω_e), B(ω_e) (radiation, interpolated at the encounter frequency and speed) and
-// F_sc(ω, β, U) from the database, plus the database's own equivalent viscous damping when it
-// has one. Without a database (Method::kConstantEstimate) it is buoyancy::LinearModel.
-// Phases are leads over the wave elevation at G; axes world-aligned with the hull along +x.
-// Valid for small motions; forward speed through the database's speed axis.
+// damping estimates, which stood in for radiation), A(ω_e), B(ω_e) (radiation, interpolated at the
+// encounter frequency and speed) and F_sc(ω, β, U) from the database, plus the database's own
+// equivalent viscous damping when it has one. Without a database (Method::kConstantEstimate) it is
+// buoyancy::LinearModel. Phases are leads over the wave elevation at G; axes world-aligned with the
+// hull along +x. Valid for small motions; forward speed through the database's speed axis.
 #include <memory>
 #include <optional>
 

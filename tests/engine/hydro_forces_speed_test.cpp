@@ -45,6 +45,9 @@ struct Wigley {
   std::shared_ptr<const hydro::Database> db;
   double L = 3.0;
   Wigley() {
+    // the hull asks for strip theory (as the bundled file will): the loader hook serves only
+    // hulls that name a database
+    hull.hydrodynamics.kind = buoyancy::HydrodynamicsSpec::Kind::kStripTheory;
     hydro::StripTheoryOptions o;
     o.stations = 40;
     o.froude_numbers = {kFn[0], kFn[1], kFn[2]};
@@ -152,8 +155,9 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       tc.omega_rad_s = om;
       tc.steepness = 0.01;
       const TowingResult tr = run_towing_case(w.hull, tc);
-      // the linear model with the tank's restraint (as apps/cmd_rao.cpp)
-      const Restraint rs = towing_restraint(w.hull, tr.omega_e_rad_s);
+      // the linear model with the tank's restraint (its yaw spring holds the radiation's
+      // destabilising yaw moment at speed: engine/towing_tank.h)
+      const Restraint rs = towing_restraint(w.hull, tr.omega_e_rad_s, {}, U, db.get());
       hydro::LinearModelOptions ho;
       ho.panel.extra_stiffness = rs.stiffness;
       ho.panel.extra_damping = rs.damping;
