@@ -34,6 +34,8 @@ struct RadiationState final : ElementState {
   // the displacement-driven speed part: ζ = ∫ν' dt (trapezoid), input −U ζ
   double U = 0.0, h = 0.0;
   Vector6d zeta = Vector6d::Zero(), prev = Vector6d::Zero();
+  Vector6d last_nu = Vector6d::Zero();  // ν' at the previous substep's wrench
+  bool have_last = false;
   Vector6d step(const Vector6d& nu) {
     Vector6d out = memory ? memory->step(nu) : convolution->step(nu);
     if (memory_u || convolution_u) {
@@ -137,7 +139,16 @@ void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementStat
   // preconditioner's −A(∞) a_G (a_G = G's acceleration in body axes = ν̇ + ω × v) this is the
   // body-axes radiation −A(∞) ν̇ − B^B(∞) ν' − ∫K^B ν' exactly to first order: A(∞)(ω × v)
   // linearised about v = U x̂ is −(B(∞) − B^B(∞)) ν (docs/physics.md).
-  const Vector6d f = -b_inf_ * nu + s.mu;
+  // Bullet's semi-implicit Euler leaves the velocity half a substep behind the position
+  // (x_{n+1} = x_n + h v_{n+1}): for the B(∞, U) term — at speed a large, partly gyroscopic
+  // (B₃₅, B₅₃ ≈ ±U A₃₃) and stiffness-like (v_B ⊃ Uθ) coupling — that lag is an O(h) error in
+  // the effective damping near resonance (Wigley III, Fn 0.3: heave +3.9% at h = 1/200 s,
+  // +1.2% at 1/400 s). ν' extrapolated to the position's time, 1.5 ν'_n − 0.5 ν'_{n−1}, removes
+  // the first-order lag. Zero at U = 0 (B(∞) = 0 there for every bundled database).
+  const Vector6d nu_x = s.have_last ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu;
+  s.last_nu = nu;
+  s.have_last = true;
+  const Vector6d f = -b_inf_ * nu_x + s.mu;
   acc.force_B += f.head<3>();
   acc.torque_B += f.tail<3>();
 }
@@ -145,7 +156,9 @@ void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementStat
 void RadiationElement::advance(const ForceInput& in, ElementState* state) const {
   auto& s = *static_cast<RadiationState*>(state);
   if (!s.started) return;
-  s.mu = s.step(perturbation(in));
+  // the memory's input extrapolated to the position's time like the B(∞, U) term (add_wrench)
+  const Vector6d nu = perturbation(in);
+  s.mu = s.step(s.have_last ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu);
 }
 
 Eigen::Matrix<double, 6, 1> RadiationElement::perturbation(const ForceInput& in) const {
