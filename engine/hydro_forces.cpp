@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -58,43 +59,67 @@ struct DiffractionState final : ElementState {
 // building it (kernel sampling and the Hankel-SVD fits) is the expensive part of a vessel, and
 // the RAO sweep and the regress catalogue build the same vessel many times. Keyed by the
 // database's address and held with a weak pointer, so a freed database never matches.
-static std::shared_ptr<const FittedRadiation> fitted_radiation(
-    const std::shared_ptr<const hydro::Database>& db, double u, double U, bool convolution) {
-  struct Entry {
-    std::weak_ptr<const hydro::Database> db;
-    const hydro::Database* key;
-    double u, U;
-    bool convolution;
-    std::shared_ptr<const FittedRadiation> fit;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::erase_if(cache, [](const Entry& e) { return e.db.expired(); });
-    for (const Entry& e : cache)
-      if (e.key == db.get() && e.u == u && e.U == U && e.convolution == convolution) return e.fit;
-  }
+static std::shared_ptr<const FittedRadiation> fit_radiation(const hydro::Database& db, double u,
+                                                            double U, bool convolution) {
   auto f = std::make_shared<FittedRadiation>();
   // the memory in body axes: A(∞) and the database's B(∞, U) act directly (see add_wrench),
   // the memory holds the rest. With zero speed in the data (strip theory), the zero-speed
   // kernel on ν' plus the displacement-driven speed part (hydro::displacement_radiation);
   // otherwise the kernel of hydro::body_axes_radiation on ν'.
-  f->displacement = U > 0.0 && u > 0.0 && db->speeds.front().speed_m_s == 0.0;
+  f->displacement = U > 0.0 && u > 0.0 && db.speeds.front().speed_m_s == 0.0;
   if (f->displacement) {
-    f->kernel = hydro::radiation_kernel(*db, 0.0);
-    if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, db.get(), 0.0);
-    const hydro::Database part = hydro::displacement_radiation(*db, u, U);
+    f->kernel = hydro::radiation_kernel(db, 0.0);
+    if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, &db, 0.0);
+    const hydro::Database part = hydro::displacement_radiation(db, u, U);
     f->kernel_u = hydro::radiation_kernel(part, u);
     if (!convolution) f->ss_u = hydro::fit_state_space(f->kernel_u, {}, &part, u);
   } else {
-    const hydro::Database body = hydro::body_axes_radiation(*db, u, U);
+    const hydro::Database body = hydro::body_axes_radiation(db, u, U);
     f->kernel = hydro::radiation_kernel(body, u);
     if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, &body, u);
   }
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.push_back(Entry{db, db.get(), u, U, convolution, f});
   return f;
+}
+
+// The fitted radiation of one (database, speed, kinematic speed, convolution) within the process:
+// building it (kernel sampling and the Hankel-SVD fits) is the expensive part of a vessel, and
+// the RAO sweep and the regress catalogue build the same vessel many times. Keyed by the
+// database's address and held with a weak pointer, so a freed database never matches; one
+// shared future per key, so threads asking for the same fit at once compute it once.
+static std::shared_ptr<const FittedRadiation> fitted_radiation(
+    const std::shared_ptr<const hydro::Database>& db, double u, double U, bool convolution) {
+  using Fit = std::shared_ptr<const FittedRadiation>;
+  struct Entry {
+    std::weak_ptr<const hydro::Database> db;
+    const hydro::Database* key;
+    double u, U;
+    bool convolution;
+    std::shared_future<Fit> fit;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache;
+  std::promise<Fit> promise;
+  std::unique_lock<std::mutex> lock(mutex);
+  std::erase_if(cache, [](const Entry& e) { return e.db.expired(); });
+  for (const Entry& e : cache) {
+    if (e.key == db.get() && e.u == u && e.U == U && e.convolution == convolution) {
+      const std::shared_future<Fit> f = e.fit;
+      lock.unlock();  // wait for a fit in progress outside the lock
+      return f.get();
+    }
+  }
+  cache.push_back(Entry{db, db.get(), u, U, convolution, promise.get_future().share()});
+  lock.unlock();
+  try {
+    Fit f = fit_radiation(*db, u, U, convolution);
+    promise.set_value(f);
+    return f;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    lock.lock();
+    std::erase_if(cache, [&](const Entry& e) { return e.key == db.get() && e.u == u && e.U == U; });
+    throw;
+  }
 }
 
 RadiationElement::RadiationElement(std::shared_ptr<const hydro::Database> db, double U,
