@@ -73,6 +73,9 @@ static std::shared_ptr<const FittedRadiation> fit_radiation(const hydro::Databas
     const hydro::Database part = hydro::displacement_radiation(db, u, U);
     f->kernel_u = hydro::radiation_kernel(part, u);
     if (!convolution) f->ss_u = hydro::fit_state_space(f->kernel_u, {}, &part, u);
+  } else if (U == 0.0) {  // zero speed: the database's own kernel
+    f->kernel = hydro::radiation_kernel(db, u);
+    if (!convolution) f->ss = hydro::fit_state_space(f->kernel, {}, &db, u);
   } else {
     const hydro::Database body = hydro::body_axes_radiation(db, u, U);
     f->kernel = hydro::radiation_kernel(body, u);
@@ -170,7 +173,8 @@ void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementStat
   // the effective damping near resonance (Wigley III, Fn 0.3: heave +3.9% at h = 1/200 s,
   // +1.2% at 1/400 s). ν' extrapolated to the position's time, 1.5 ν'_n − 0.5 ν'_{n−1}, removes
   // the first-order lag. Zero at U = 0 (B(∞) = 0 there for every bundled database).
-  const Vector6d nu_x = s.have_last ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu;
+  // (Only at speed: at U = 0 the traces stay those of the zero-speed validation and goldens.)
+  const Vector6d nu_x = s.have_last && U_ > 0.0 ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu;
   s.last_nu = nu;
   s.have_last = true;
   const Vector6d f = -b_inf_ * nu_x + s.mu;
@@ -183,7 +187,7 @@ void RadiationElement::advance(const ForceInput& in, ElementState* state) const 
   if (!s.started) return;
   // the memory's input extrapolated to the position's time like the B(∞, U) term (add_wrench)
   const Vector6d nu = perturbation(in);
-  s.mu = s.step(s.have_last ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu);
+  s.mu = s.step(s.have_last && U_ > 0.0 ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu);
 }
 
 Eigen::Matrix<double, 6, 1> RadiationElement::perturbation(const ForceInput& in) const {

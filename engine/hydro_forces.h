@@ -15,8 +15,9 @@
 //     allocated in make_state, advanced in advance() from ν' after each substep, exact for ν'
 //     linear over the substep), or by direct convolution (the reference,
 //     hydro::RadiationConvolution) when asked. Kernel and fit are memoised per process.
-//   - ν' fed to B(∞, U) and the memory is extrapolated half a substep, 1.5 ν'_n − 0.5 ν'_{n−1}
-//     (semi-implicit Euler's velocity lags the position by h/2; an O(h) damping error at speed).
+//   - At U > 0, ν' fed to B(∞, U) and the memory is extrapolated half a substep,
+//     1.5 ν'_n − 0.5 ν'_{n−1} (semi-implicit Euler's velocity lags the position by h/2; an O(h)
+//     damping error at speed).
 //   - The database at the vessel's speed U (interpolated; the nearest speed outside the data).
 //   Linear radiation about the mean position and heading: body axes are used as the
 //   equilibrium axes (valid for small angular motions).
