@@ -392,7 +392,8 @@ int cmd_rao(const std::vector<std::string>& args) {
       try {
         const double mu = deg_to_rad(r.c.heading_deg);
         if (hull) {
-          const engine::Restraint rs = engine::towing_restraint(*hull, r.c.omega_e_rad_s);
+          const engine::Restraint rs = engine::towing_restraint(*hull, r.c.omega_e_rad_s, {},
+                                                                r.c.speed_m_s, db.get());
           buoyancy::LinearModelOptions lo;
           lo.extra_stiffness = rs.stiffness;
           lo.extra_damping = rs.damping;
