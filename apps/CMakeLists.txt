@@ -2,13 +2,10 @@
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(seaway_apps STATIC ${srcs})
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)  # key codes and input polling (drive)
 target_include_directories(seaway_apps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(seaway_apps PUBLIC seaway::config seaway::config_hydro seaway::hydro
                                          seaway::ocean seaway::buoyancy seaway::engine seaway::net
-                                         seaway::render nlohmann_json::nlohmann_json
-                                  PRIVATE PkgConfig::GLFW)
+                                         seaway::render nlohmann_json::nlohmann_json)
 add_executable(seaway main.cpp)
 target_link_libraries(seaway PRIVATE seaway_apps)
 target_compile_definitions(seaway_apps PRIVATE SEAWAY_VERSION="${PROJECT_VERSION}")

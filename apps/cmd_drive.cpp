@@ -1,36 +1,40 @@
 // seaway drive: drive a scenario's vessels (the bundled default_drive: ship120 under way in a
 // moderate sea with RAO-driven traffic) interactively in a GLFW window with Dear ImGui panels:
 // select a vessel, spawn one, steer it (shaft rpm, or P/D for a controllable-pitch propeller,
-// and rudder). The engine runs at its fixed physics step in real time (time scale 0.25×–8×, pause),
-// decoupled from rendering; the ocean is animated on its own thread through the triple buffer
-// (render/ocean_animator.h). Without a display it fails with one line pointing to
-// `seaway snapshot`. Keys and panels: docs/drive.md.
-#include <imgui.h>
-// clang-format off
-#include <GLFW/glfw3.h>
-// clang-format on
-
-#include <Eigen/Geometry>
+// and rudder). Without a display it fails with one line pointing to `seaway snapshot`. Keys
+// and panels: docs/drive.md. The pieces (docs/architecture.md, "seaway drive"):
+//   apps/drive_sim.h        the simulation (World, helm stage, ghosts, traffic), headless
+//   apps/drive_loop.h       the fixed-step loop: physics in real time × time scale
+//   apps/drive_input.h      window-neutral key events (render/input.h) → actions
+//   apps/drive_panels.h     the ImGui panels and strip charts
+//   apps/drive_telemetry.h  --telemetry, streamed to disk as rows are produced
+// This file parses the flags, opens the window and runs the frame loop; SIGINT/SIGTERM end
+// the loop, the telemetry file is finished, and the exit code is 130/143.
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "apps/cli.h"
 #include "apps/commands.h"
+#include "apps/drive_input.h"
+#include "apps/drive_loop.h"
 #include "apps/drive_net.h"
+#include "apps/drive_panels.h"
 #include "apps/drive_sim.h"
+#include "apps/drive_telemetry.h"
+#include "apps/progress.h"
 #include "apps/snapshot_scene.h"
 #include "buoyancy/mesh_io.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/scenario.h"
+#include "ocean/angles.h"
 #include "ocean/constants.h"
 #include "render/cameras.h"
 #include "render/glfw_context.h"
@@ -45,7 +49,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-constexpr double kDeg = M_PI / 180.0;
+
+struct DriveFlags {
+  DriveOptions sim;
+  int width = 1280, height = 720, msaa = 4, rays = 256;
+  render::CameraMode camera = render::CameraMode::kChase;
+  double time_scale = 1.0, duration_s = -1.0, shot_at_s = -1.0;
+  fs::path shot_base, telemetry;
+};
 
 void check_out_dir(const std::string& flag, const fs::path& out) {
   if (out.empty() || out.filename().empty())
@@ -59,164 +70,61 @@ void check_out_dir(const std::string& flag, const fs::path& out) {
     throw Error("drive: --" + flag + ": '" + out.string() + "' is a directory");
 }
 
-// a fixed-length history for the strip charts
-struct Strip {
-  std::deque<float> v;
-  void push(float x, std::size_t n) {
-    v.push_back(x);
-    while (v.size() > n) v.pop_front();
+// false: --help was printed
+bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser& a) {
+  a.positional("SCENARIO", "scenario file or bundled name (default: default_drive)")
+      .option("sea-file", "FILE", "replace the scenario's sea by this sea state JSON")
+      .option("heading-deg", "DEG", "replace the first vessel's initial heading, compass [deg]")
+      .option("size", "WxH", "window size [pixels]", std::string("1280x720"))
+      .option("camera", "NAME", "initial camera: bridge | periscope | chase | orbit",
+              std::string("chase"))
+      .option("time-scale", "X", "initial time scale, 0.25 to 8", std::string("1"))
+      .option("telemetry", "FILE",
+              "stream telemetry CSV to FILE (10 rows per simulated second, flushed every second; "
+              "checked writable at start)")
+      .option("screenshot", "FILE", "F12 writes FILE_0001.png, FILE_0002.png, …",
+              std::string("seaway_drive.png"))
+      .option("screenshot-at", "S", "also take a screenshot at this simulation time [s]")
+      .option("duration", "S", "quit after S seconds of wall time (for scripted runs)")
+      .option("ocean-rays", "N", "rays of the radial ocean mesh (64 to 2048)", std::string("256"))
+      .option("msaa", "N", "multisample anti-aliasing samples: 0 (off), 2, 4 or 8",
+              std::string("4"));
+  declare_drive_net_flags(a);  // --dis, --nmea, … (docs/interop.md)
+  if (!a.parse(args)) return false;
+  if (a.positionals().size() > 1)
+    throw UsageError("drive: expected at most one scenario, got '" + a.positionals()[1] + "'");
+  std::tie(f.width, f.height) = parse_size(a.str("size"), "drive", 64);
+  try {
+    f.camera = render::camera_mode_from_name(a.str("camera"));
+  } catch (const Error& e) {
+    throw UsageError(std::string("drive: --camera: ") + e.what());
   }
-  std::vector<float> data() const { return {v.begin(), v.end()}; }
-};
-
-// the sea-state panel's editable values (compass degrees as the user writes them)
-struct SeaPanel {
-  int type = 2;  // 0 regular, 1 seed generator, 2 JONSWAP
-  float reg_amplitude = 1.0f, reg_wavelength = 100.0f, reg_direction = 45.0f;
-  int seed_n = 7;
-  float seed_amplitude = 1.0f, seed_wavelength = 80.0f, seed_direction = 45.0f;
-  float hs = 2.5f, tp = 8.0f, gamma = 3.3f, js_direction = 45.0f, spreading = 10.0f;
-  int js_components = 64;
-  std::string message;
-  bool error = false;
-
-  void from(const ocean::SeaStateSpec& s) {
-    auto f = [](double v, float fallback) { return std::isfinite(v) ? float(v) : fallback; };
-    switch (s.type) {
-      case ocean::SeaType::kRegular:
-        type = 0;
-        reg_amplitude = std::isfinite(s.amplitude_m) ? float(s.amplitude_m)
-                                                     : f(0.5 * s.height_m, reg_amplitude);
-        reg_wavelength = f(s.wavelength_m, reg_wavelength);
-        reg_direction = float(s.direction_deg);
-        break;
-      case ocean::SeaType::kSeed:
-        type = 1;
-        seed_n = s.components > 0 ? s.components : seed_n;
-        seed_amplitude = f(s.amplitude_m, seed_amplitude);
-        seed_wavelength = f(s.wavelength_m, seed_wavelength);
-        seed_direction = float(s.direction_deg);
-        break;
-      default:
-        type = 2;
-        hs = f(s.hs_m, hs);
-        tp = f(s.tp_s, tp);
-        gamma = f(s.gamma, gamma);
-        js_direction = float(s.direction_deg);
-        spreading = float(s.spreading_s);
-        js_components = s.components > 0 ? std::min(s.components, 256) : js_components;
-    }
+  f.time_scale = a.number("time-scale");
+  if (!(f.time_scale >= 0.25 && f.time_scale <= 8.0))
+    throw UsageError("drive: --time-scale: must be 0.25 to 8, got " + a.str("time-scale"));
+  f.msaa = a.integer("msaa");
+  if (f.msaa != 0 && f.msaa != 2 && f.msaa != 4 && f.msaa != 8)
+    throw UsageError("drive: --msaa: expected 0, 2, 4 or 8, got " + a.str("msaa"));
+  f.rays = a.integer("ocean-rays");
+  if (f.rays < 64 || f.rays > 2048)
+    throw UsageError("drive: --ocean-rays: must be 64 to 2048, got " + a.str("ocean-rays"));
+  if (a.given("duration")) {
+    f.duration_s = a.number("duration");
+    if (!(f.duration_s > 0.0))
+      throw UsageError("drive: --duration: must be > 0 seconds, got " + a.str("duration"));
   }
-  ocean::SeaStateSpec spec() const {
-    ocean::SeaStateSpec s;
-    if (type == 0) {
-      s.type = ocean::SeaType::kRegular;
-      s.amplitude_m = reg_amplitude;
-      s.wavelength_m = reg_wavelength;
-      s.direction_deg = reg_direction;
-    } else if (type == 1) {
-      s.type = ocean::SeaType::kSeed;
-      s.components = seed_n;
-      s.amplitude_m = seed_amplitude;
-      s.wavelength_m = seed_wavelength;
-      s.direction_deg = seed_direction;
-    } else {
-      s.type = ocean::SeaType::kJonswap;
-      s.hs_m = hs;
-      s.tp_s = tp;
-      s.gamma = gamma;
-      s.direction_deg = js_direction;
-      s.spreading_s = spreading;
-      s.components = js_components;
-    }
-    return s;
+  if (a.given("screenshot-at")) {
+    f.shot_at_s = a.number("screenshot-at");
+    if (f.shot_at_s < 0.0)
+      throw UsageError("drive: --screenshot-at: must be >= 0, got " + a.str("screenshot-at"));
   }
-};
-
-const char* kHelp =
-    "Up / W        throttle up: shaft rpm +10% of max (CPP: pitch P/D +0.1)\n"
-    "Down / S      throttle down: to -50% astern (CPP: pitch P/D -0.1)\n"
-    "PgUp / PgDn   shaft rpm +/-10% of max (also for a CPP ship)\n"
-    "Left / A      rudder 5 deg to port\n"
-    "Right / D     rudder 5 deg to starboard\n"
-    "X             rudder amidships\n"
-    "Tab           select the next vessel (Shift+Tab: previous)\n"
-    "N             spawn the hull chosen in the Vessels panel near the selected vessel\n"
-    "C             camera: bridge, periscope, chase, orbit\n"
-    "Space / P     pause\n"
-    "= / +  - / _  time scale x2 / x0.5 (0.25x to 8x)\n"
-    "R             reset (vessels, helm, time; spawned vessels removed; sea kept)\n"
-    "G             toggle the wireframe ocean\n"
-    "F1            this help\n"
-    "F12           screenshot PNG\n"
-    "Esc / Q       quit\n"
-    "orbit camera: left-drag to orbit, wheel to zoom";
-
-// what the key callback changes
-struct Input {
-  // presses since the last frame (several can arrive within one frame)
-  int throttle_steps = 0, shaft_steps = 0, rudder_steps = 0, cycle_camera = 0, pause = 0,
-      faster = 0, slower = 0, help = 0, wireframe = 0, screenshot = 0, select = 0, spawn = 0;
-  bool amidships = false, reset = false, quit = false;
-  double scroll = 0.0;
-  render::ImGuiLayer* ui = nullptr;
-};
-
-void on_key(GLFWwindow* w, int key, int, int action, int mods) {
-  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-  if (!in || action == GLFW_RELEASE) return;
-  if (in->ui && in->ui->wants_text_input()) return;
-  switch (key) {
-    case GLFW_KEY_UP:
-    case GLFW_KEY_W:
-      ++in->throttle_steps;
-      break;
-    case GLFW_KEY_DOWN:
-    case GLFW_KEY_S:
-      --in->throttle_steps;
-      break;
-    case GLFW_KEY_LEFT:
-    case GLFW_KEY_A:
-      ++in->rudder_steps;  // port: > 0
-      break;
-    case GLFW_KEY_RIGHT:
-    case GLFW_KEY_D:
-      --in->rudder_steps;
-      break;
-    case GLFW_KEY_PAGE_UP:
-      ++in->shaft_steps;
-      break;
-    case GLFW_KEY_PAGE_DOWN:
-      --in->shaft_steps;
-      break;
-    default:
-      break;
-  }
-  if (action != GLFW_PRESS) return;  // the rest do not auto-repeat
-  switch (key) {
-    case GLFW_KEY_X: in->amidships = true; break;
-    case GLFW_KEY_TAB: in->select += (mods & GLFW_MOD_SHIFT) ? -1 : 1; break;
-    case GLFW_KEY_N: ++in->spawn; break;
-    case GLFW_KEY_C: ++in->cycle_camera; break;
-    case GLFW_KEY_SPACE:
-    case GLFW_KEY_P: ++in->pause; break;
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD: ++in->faster; break;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: ++in->slower; break;
-    case GLFW_KEY_R: in->reset = true; break;
-    case GLFW_KEY_G: ++in->wireframe; break;
-    case GLFW_KEY_F1: ++in->help; break;
-    case GLFW_KEY_F12: ++in->screenshot; break;
-    case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: in->quit = true; break;
-    default: break;
-  }
-}
-
-void on_scroll(GLFWwindow* w, double, double dy) {
-  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-  if (in) in->scroll += dy;
+  f.shot_base = a.str("screenshot");
+  check_out_dir("screenshot", f.shot_base);
+  if (a.given("telemetry")) f.telemetry = a.str("telemetry");
+  if (!a.positionals().empty()) f.sim.scenario = a.positionals()[0];
+  if (a.given("sea-file")) f.sim.sea_file = a.str("sea-file");
+  if (a.given("heading-deg")) f.sim.heading_deg = a.number("heading-deg");
+  return true;
 }
 
 fs::path numbered(const fs::path& base, int k) {
@@ -226,26 +134,7 @@ fs::path numbered(const fs::path& base, int k) {
   return base.parent_path() / (base.stem().string() + num + ext);
 }
 
-void plot_pair(const char* label, const Strip& phys, const Strip& ghost, float span) {
-  const std::vector<float> a = phys.data(), b = ghost.data();
-  float lo = -span, hi = span;
-  for (float x : a) lo = std::min(lo, x), hi = std::max(hi, x);
-  for (float x : b) lo = std::min(lo, x), hi = std::max(hi, x);
-  const float width = 310.0f;
-  const ImVec2 pos = ImGui::GetCursorPos();
-  ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(1.0f, 0.75f, 0.2f, 1.0f));
-  if (!a.empty())
-    ImGui::PlotLines("##phys", a.data(), int(a.size()), 0, nullptr, lo, hi, ImVec2(width, 50));
-  ImGui::PopStyleColor();
-  // the ghost over the same frame, transparent background
-  ImGui::SetCursorPos(pos);
-  ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0, 0, 0, 0));
-  ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(0.5f, 0.9f, 1.0f, 1.0f));
-  if (!b.empty())
-    ImGui::PlotLines("##ghost", b.data(), int(b.size()), 0, label, lo, hi, ImVec2(width, 50));
-  ImGui::PopStyleColor(2);
-  if (a.empty() && b.empty()) ImGui::Dummy(ImVec2(width, 50));
-}
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
 
 }  // namespace
 
@@ -262,85 +151,43 @@ int cmd_drive(const std::vector<std::string>& args) {
               "rpm, or P/D for a controllable-pitch propeller). The physics runs at its fixed\n"
               "step in real time (time scale 0.25x to 8x); the sea-state panel changes the sea\n"
               "live for the ocean and the ships. F1 lists the keys (also docs/drive.md). Needs\n"
-              "a display: for headless rendering use `seaway snapshot`.");
-  a.positional("SCENARIO", "scenario file or bundled name (default: default_drive)")
-      .option("sea-file", "FILE", "replace the scenario's sea by this sea state JSON")
-      .option("heading-deg", "DEG", "replace the first vessel's initial heading, compass [deg]")
-      .option("size", "WxH", "window size [pixels]", std::string("1280x720"))
-      .option("camera", "NAME", "initial camera: bridge | periscope | chase | orbit",
-              std::string("chase"))
-      .option("time-scale", "X", "initial time scale, 0.25 to 8", std::string("1"))
-      .option("telemetry", "FILE", "write telemetry CSV (10 rows per simulated second) at exit")
-      .option("screenshot", "FILE", "F12 writes FILE_0001.png, FILE_0002.png, …",
-              std::string("seaway_drive.png"))
-      .option("screenshot-at", "S", "also take a screenshot at this simulation time [s]")
-      .option("duration", "S", "quit after S seconds of wall time (for scripted runs)")
-      .option("ocean-rays", "N", "rays of the radial ocean mesh (64 to 2048)", std::string("256"))
-      .option("msaa", "N", "multisample anti-aliasing samples: 0 (off), 2, 4 or 8",
-              std::string("4"));
-  declare_drive_net_flags(a);  // --dis, --nmea, … (docs/interop.md)
-  if (!a.parse(args)) return 0;
-  if (a.positionals().size() > 1)
-    throw UsageError("drive: expected at most one scenario, got '" + a.positionals()[1] + "'");
-  const auto [width, height] = parse_size(a.str("size"), "drive", 64);
-  render::CameraMode mode;
-  try {
-    mode = render::camera_mode_from_name(a.str("camera"));
-  } catch (const Error& e) {
-    throw UsageError(std::string("drive: --camera: ") + e.what());
-  }
-  double time_scale = a.number("time-scale");
-  if (!(time_scale >= 0.25 && time_scale <= 8.0))
-    throw UsageError("drive: --time-scale: must be 0.25 to 8, got " + a.str("time-scale"));
-  const int msaa = a.integer("msaa");
-  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8)
-    throw UsageError("drive: --msaa: expected 0, 2, 4 or 8, got " + a.str("msaa"));
-  const int rays = a.integer("ocean-rays");
-  if (rays < 64 || rays > 2048)
-    throw UsageError("drive: --ocean-rays: must be 64 to 2048, got " + a.str("ocean-rays"));
-  double duration = -1.0;
-  if (a.given("duration")) {
-    duration = a.number("duration");
-    if (!(duration > 0.0))
-      throw UsageError("drive: --duration: must be > 0 seconds, got " + a.str("duration"));
-  }
-  double shot_at = -1.0;
-  if (a.given("screenshot-at")) {
-    shot_at = a.number("screenshot-at");
-    if (shot_at < 0.0)
-      throw UsageError("drive: --screenshot-at: must be >= 0, got " + a.str("screenshot-at"));
-  }
-  const fs::path shot_base = a.str("screenshot");
-  check_out_dir("screenshot", shot_base);
-  fs::path telemetry_path;
-  if (a.given("telemetry")) {
-    telemetry_path = a.str("telemetry");
-    check_out_dir("telemetry", telemetry_path);
-  }
+              "a display: for headless rendering use `seaway snapshot`. Ctrl-C (SIGINT) or\n"
+              "SIGTERM finishes the telemetry file and exits 130 / 143.");
+  DriveFlags flags;
+  if (!parse_flags(args, flags, a)) return 0;
 
-  // the scenario (a bad one fails before a window opens), then the window: without a
-  // display, fail before any physics
-  DriveOptions dopts;
-  if (!a.positionals().empty()) dopts.scenario = a.positionals()[0];
-  if (a.given("sea-file")) dopts.sea_file = a.str("sea-file");
-  if (a.given("heading-deg")) dopts.heading_deg = a.number("heading-deg");
+  // the scenario (a bad one fails before a window opens), the telemetry file (an unwritable
+  // path fails here, too), then the window: without a display, fail before any physics
   engine::Scenario scenario;
   try {
-    scenario = load_app_scenario(dopts.scenario, dopts.sea_file, dopts.heading_deg);
+    scenario = load_app_scenario(flags.sim.scenario, flags.sim.sea_file, flags.sim.heading_deg);
   } catch (const Error& e) {
     throw Error(std::string("drive: ") + e.what());
   }
-  render::GlfwContext ctx(width, height, "seaway drive");
+  std::unique_ptr<TelemetryLog> telemetry;
+  if (!flags.telemetry.empty()) telemetry = std::make_unique<TelemetryLog>(flags.telemetry);
+  std::unique_ptr<render::GlfwContext> ctx_ptr;
+  try {
+    ctx_ptr = std::make_unique<render::GlfwContext>(flags.width, flags.height, "seaway drive");
+  } catch (...) {
+    if (telemetry) telemetry->discard();  // nothing ran: leave no file behind
+    throw;
+  }
+  render::GlfwContext& ctx = *ctx_ptr;
+  install_interrupt_handlers();  // from here on SIGINT/SIGTERM end the loop (below)
   DriveSim sim(scenario);
   const std::unique_ptr<DriveNet> dis_net = DriveNet::from_args(a, scenario);
 
-  Input input;
-  glfwSetWindowUserPointer(ctx.window(), &input);
-  glfwSetKeyCallback(ctx.window(), on_key);
-  glfwSetScrollCallback(ctx.window(), on_scroll);
-  render::Renderer renderer(ctx, msaa);
-  render::ImGuiLayer ui(ctx);  // chains the callbacks above
-  input.ui = &ui;
+  DriveActions actions;
+  render::ImGuiLayer* ui_layer = nullptr;
+  ctx.set_key_handler([&](const render::KeyEvent& e) {
+    if (ui_layer && ui_layer->wants_text_input()) return;
+    map_key(e, actions);
+  });
+  ctx.set_scroll_handler([&](double dy) { actions.scroll += dy; });
+  render::Renderer renderer(ctx, flags.msaa);
+  render::ImGuiLayer imgui(ctx);  // chains its callbacks to the handlers above
+  ui_layer = &imgui;
 
   // meshes of every hull: split at the waterline, the superstructure
   const double rho = sim.field()->options().density_kg_m3, grav = ocean::kGravity;
@@ -355,19 +202,21 @@ int cmd_drive(const std::vector<std::string>& args) {
   };
   for (const TrafficShip& t : sim.traffic()) traffic_art.push_back(art.add(*t.hull, rho, grav));
   sync_art();
-  const std::vector<std::string> spawn_hulls = buoyancy::bundled_hulls();
-  int spawn_choice = 0;
-  for (std::size_t i = 0; i < spawn_hulls.size(); ++i)
-    if (spawn_hulls[i] == "ship120_cpp") spawn_choice = int(i);
+
+  DriveUi ui;
+  ui.time_scale = flags.time_scale;
+  ui.camera = flags.camera;
+  ui.spawn_hulls = buoyancy::bundled_hulls();
+  for (std::size_t i = 0; i < ui.spawn_hulls.size(); ++i)
+    if (ui.spawn_hulls[i] == "ship120_cpp") ui.spawn_choice = int(i);
+  ui.sea.from(sim.sea_spec());
 
   render::RenderOceanSpec ospec;
-  ospec.rays = rays;
-  ospec.image_height_px = height;
+  ospec.rays = flags.rays;
+  ospec.image_height_px = flags.height;
   auto ocean = std::make_unique<render::OceanAnimator>(*sim.field(), ospec);
-  SeaPanel sea;
-  sea.from(sim.sea_spec());
 
-  render::CameraRig rig = rig_for(sim.hull(), mode);
+  render::CameraRig rig = rig_for(sim.hull(), flags.camera);
   std::size_t rig_vessel = sim.selected();
   // the rig follows the selected vessel's hull (mode and orbit angles kept)
   auto follow = [&]() {
@@ -378,362 +227,178 @@ int cmd_drive(const std::vector<std::string>& args) {
     rig = r;
     rig_vessel = sim.selected();
   };
-  bool paused = false, show_help = false, wireframe = false;
-  std::vector<TelemetrySample> log;
-  std::vector<int> log_run;  // run number of each row (reset starts a new run)
+  bool wireframe = false;
+  FixedStepLoop loop(0.1);
+  DrivePanels panels(300, loop.log_interval_s());  // 30 s of history at 10 Hz
   int run = 1;
-  const double log_dt = 0.1;
-  double next_log = 0.0;
-  const std::size_t strip_n = 300;  // 30 s at 10 Hz
-  Strip heave, gheave, roll, groll, pitch, gpitch;
+  std::size_t rows = 0;
+  TelemetrySample last;
+  auto record = [&]() {
+    last = sim.sample();
+    if (telemetry) telemetry->append(run, last);
+    ++rows;
+    panels.push(last);
+  };
   int shots = 0;
   bool shot_at_done = false;
-  std::string status;
-
-  auto write_telemetry = [&]() {
-    if (telemetry_path.empty()) return;
-    AtomicFile f(telemetry_path);
-    f.stream() << "run," << telemetry_csv_header();
-    for (std::size_t i = 0; i < log.size(); ++i)
-      f.stream() << log_run[i] << ',' << telemetry_csv_row(log[i]);
-    f.commit();
-  };
-  auto record = [&]() {
-    const TelemetrySample s = sim.sample();
-    log.push_back(s);
-    log_run.push_back(run);
-    heave.push(float(s.heave_m), strip_n);
-    gheave.push(float(s.ghost_heave_m), strip_n);
-    roll.push(float(s.roll_deg), strip_n);
-    groll.push(float(s.ghost_roll_deg), strip_n);
-    pitch.push(float(s.pitch_deg), strip_n);
-    gpitch.push(float(s.ghost_pitch_deg), strip_n);
-  };
+  double mouse_x0 = 0.0, mouse_y0 = 0.0;
 
   const auto t_start = Clock::now();
-  auto last = t_start;
-  double sim_debt = 0.0;
+  auto last_frame = t_start;
   // fps and real-time factor over a sliding second
-  double fps = 0.0, rtf = 0.0, acc_wall = 0.0, acc_sim = 0.0, phys_ms = 0.0;
-  int acc_frames = 0;
-  double fps_sum = 0.0;
-  int fps_n = 0;
-  double phys_ms_sum = 0.0, draw_ms_sum = 0.0;  // per frame, for the exit summary
+  double acc_wall = 0.0, acc_sim = 0.0, fps_sum = 0.0, phys_ms_sum = 0.0, draw_ms_sum = 0.0;
+  int acc_frames = 0, fps_n = 0;
   long frames_total = 0;
-  try {
-    record();
-    next_log = log_dt;
-    while (!ctx.should_close() && !input.quit) {
-      glfwPollEvents();
-      const auto now = Clock::now();
-      const double wall_dt = std::min(0.25, std::chrono::duration<double>(now - last).count());
-      last = now;
-      if (duration > 0.0 && std::chrono::duration<double>(now - t_start).count() >= duration)
-        break;
+  int interrupted = 0;
+  record();
+  loop.restart(sim);
+  while (!ctx.should_close() && !actions.quit) {
+    ctx.poll_events();
+    if ((interrupted = interrupt_signal()) != 0) break;
+    const auto now = Clock::now();
+    const double wall_dt = std::min(0.25, std::chrono::duration<double>(now - last_frame).count());
+    last_frame = now;
+    if (flags.duration_s > 0.0 &&
+        std::chrono::duration<double>(now - t_start).count() >= flags.duration_s)
+      break;
 
-      // --- input ----------------------------------------------------------------------------
-      if (input.select != 0) {
-        sim.select_next(input.select);
-        input.select = 0;
-        status = "selected " + sim.vessel_name(sim.selected());
-        for (Strip* st : {&heave, &gheave, &roll, &groll, &pitch, &gpitch}) st->v.clear();
-      }
-      for (; input.spawn > 0; --input.spawn) {
-        try {
-          const std::size_t k = sim.spawn(spawn_hulls.at(std::size_t(spawn_choice)));
-          sync_art();
-          sim.select(k);
-          for (Strip* st : {&heave, &gheave, &roll, &groll, &pitch, &gpitch}) st->v.clear();
-          status = "spawned and selected " + sim.vessel_name(k);
-        } catch (const Error& e) {
-          status = e.what();
-        }
-      }
-      follow();
-      if (input.throttle_steps != 0) {
-        if (sim.controllable_pitch())
-          sim.set_pitch_ratio(sim.pitch_ratio_cmd() + 0.1 * input.throttle_steps);
-        else
-          sim.set_shaft_rpm(sim.shaft_rpm_cmd() + 0.1 * sim.max_rpm() * input.throttle_steps);
-        input.throttle_steps = 0;
-      }
-      if (input.shaft_steps != 0) {
-        sim.set_shaft_rpm(sim.shaft_rpm_cmd() + 0.1 * sim.max_rpm() * input.shaft_steps);
-        input.shaft_steps = 0;
-      }
-      if (input.rudder_steps != 0) {
-        sim.set_rudder_rad(sim.rudder_cmd_rad() + 5.0 * kDeg * input.rudder_steps);
-        input.rudder_steps = 0;
-      }
-      if (input.amidships) sim.set_rudder_rad(0.0);
-      rig.mode = render::CameraMode((int(rig.mode) + input.cycle_camera) % 4);
-      if (input.pause % 2) paused = !paused;
-      time_scale = std::clamp(time_scale * std::pow(2.0, input.faster - input.slower), 0.25, 8.0);
-      if (input.help % 2) show_help = !show_help;
-      if (input.wireframe % 2) wireframe = !wireframe;
-      if (input.reset) {
-        sim.reset();
-        sync_art();
-        follow();
-        ++run;  // the log keeps the earlier runs (t_s restarts at 0 with a new run number)
-        for (Strip* st : {&heave, &gheave, &roll, &groll, &pitch, &gpitch}) st->v.clear();
-        record();
-        next_log = log_dt;
-        sim_debt = 0.0;
-      }
-      input.amidships = input.reset = false;
-      input.cycle_camera = input.pause = input.faster = input.slower = input.help =
-          input.wireframe = 0;
-      if (rig.mode == render::CameraMode::kOrbit && !ui.wants_mouse()) {
-        static double mx0 = 0.0, my0 = 0.0;
-        double mx, my;
-        glfwGetCursorPos(ctx.window(), &mx, &my);
-        if (glfwGetMouseButton(ctx.window(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-          rig.orbit_yaw_rad += 0.005 * (mx - mx0);
-          rig.orbit_pitch_rad = std::clamp(rig.orbit_pitch_rad + 0.005 * (my - my0), 0.02, 1.5);
-        }
-        mx0 = mx;
-        my0 = my;
-        rig.orbit_distance_m =
-            std::clamp(rig.orbit_distance_m * std::pow(0.9, input.scroll), 30.0, 3000.0);
-      }
-      input.scroll = 0.0;
-
-      // --- physics: fixed substeps, in real time × time scale, at most 50 ms of work a frame
-      const auto p0 = Clock::now();
-      const double sim_t0 = sim.time();
-      if (!paused) {
-        sim_debt += wall_dt * time_scale;
-        while (sim_debt >= sim.substep()) {
-          const int n = std::max(
-              1, std::min(int(sim_debt / sim.substep()),
-                          int(std::ceil((next_log - sim.time()) / sim.substep() - 1e-9))));
-          sim.step(n);
-          sim_debt -= n * sim.substep();
-          if (sim.time() >= next_log - 1e-9) {
-            record();
-            next_log += log_dt;
-          }
-          if (std::chrono::duration<double, std::milli>(Clock::now() - p0).count() > 50.0) {
-            sim_debt = 0.0;  // cannot keep up: drop the backlog (the real-time factor shows it)
-            break;
-          }
-        }
-      }
-      if (dis_net) dis_net->update(sim);
-      phys_ms = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
-      phys_ms_sum += phys_ms;
-      ++frames_total;
-      const auto d0 = Clock::now();
-      acc_sim += sim.time() - sim_t0;
-      acc_wall += wall_dt;
-      ++acc_frames;
-      if (acc_wall >= 1.0) {
-        fps = acc_frames / acc_wall;
-        rtf = acc_sim / acc_wall;
-        if (std::chrono::duration<double>(now - t_start).count() > 3.0) {
-          fps_sum += fps;
-          ++fps_n;
-        }
-        acc_wall = acc_sim = 0.0;
-        acc_frames = 0;
-      }
-
-      // --- scene --------------------------------------------------------------------------------
-      const engine::VesselState vs = sim.ship_state();
-      render::SceneView view;
-      view.camera = vessel_camera(rig, sim.hull(), vs.pose.R_WB, vs.pose.p_WB);
-      const double aspect = double(ctx.width()) / double(std::max(1, ctx.height()));
-      ocean->request(sim.time(), view.camera.eye_W);
-      view.ocean = &ocean->view(view.camera, aspect, wireframe);
-      for (std::size_t i = 0; i < sim.vessel_count(); ++i)
-        art.instances(vessel_art[i], sim.vessel_pose(i), own_palette(), view.meshes);
-      const std::vector<HullPose> tp = sim.traffic_poses();
-      for (std::size_t i = 0; i < tp.size(); ++i)
-        art.instances(traffic_art[i], tp[i], traffic_palette(), view.meshes);
-      if (sim.has_ghost())
-        art.instances(vessel_art[sim.selected()], sim.ghost_pose(), ghost_palette(0.35f),
-                      view.meshes);
-      if (dis_net) dis_net->draw(renderer, view.meshes);
-      renderer.draw(view);
-
-      // --- panels -------------------------------------------------------------------------------
-      ui.new_frame();
-      const TelemetrySample s = log.back();
-      ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-      ImGui::Begin("Helm & telemetry", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-      ImGui::Text("t %.1f s   %s x%.2g   camera %s", sim.time(), paused ? "PAUSED" : "run",
-                  time_scale, render::camera_mode_name(rig.mode));
-      {
-        // the selected vessel (Tab cycles)
-        const std::string cur = sim.vessel_name(sim.selected());
-        if (ImGui::BeginCombo("vessel (Tab)", cur.c_str())) {
-          for (std::size_t i = 0; i < sim.vessel_count(); ++i) {
-            const std::string label = sim.vessel_name(i) + " (" + sim.vessel_hull(i).name +
-                                      (sim.manual(i) ? ", helm" : ", scenario") + ")";
-            if (ImGui::Selectable(label.c_str(), i == sim.selected()) && i != sim.selected()) {
-              sim.select(i);
-              for (Strip* st : {&heave, &gheave, &roll, &groll, &pitch, &gpitch}) st->v.clear();
-            }
-          }
-          ImGui::EndCombo();
-        }
-      }
-      ImGui::Text("speed %.2f m/s (%.1f kn)  heading %05.1f", s.speed_m_s, s.speed_m_s * 1.943844,
-                  s.heading_deg);
-      ImGui::Text("rudder %+.1f deg (cmd %+.1f, + port)", s.rudder_deg, s.rudder_cmd_deg);
-      ImGui::Text("shaft %.1f rpm (cmd %.1f)", s.shaft_rpm, s.shaft_rpm_cmd);
-      if (sim.controllable_pitch())
-        ImGui::Text("pitch P/D %.3f (cmd %.2f, CPP)   thrust %.0f kN", s.pitch_ratio,
-                    s.pitch_ratio_cmd, s.thrust_kn);
-      else
-        ImGui::Text("pitch P/D %.2f (fixed)   thrust %.0f kN", s.pitch_ratio, s.thrust_kn);
-      ImGui::Text("encounter freq %.3f rad/s", s.encounter_rad_s);
-      ImGui::Text("%.1f fps   physics x%.2f real time (%.1f ms)", fps, rtf, phys_ms);
-      float rpm = float(sim.shaft_rpm_cmd());
-      if (ImGui::SliderFloat("shaft rpm", &rpm, float(-0.5 * sim.max_rpm()), float(sim.max_rpm())))
-        sim.set_shaft_rpm(rpm);
-      if (sim.controllable_pitch()) {
-        float pd = float(sim.pitch_ratio_cmd());
-        if (ImGui::SliderFloat("pitch P/D", &pd, float(sim.min_pitch_ratio()),
-                               float(sim.max_pitch_ratio()), "%.2f"))
-          sim.set_pitch_ratio(pd);
-      }
-      float rud = float(sim.rudder_cmd_rad() / kDeg);
-      const float rmax = float(sim.max_rudder_rad() / kDeg);
-      if (ImGui::SliderFloat("rudder deg", &rud, -rmax, rmax, "%.0f (+ port)"))
-        sim.set_rudder_rad(rud * kDeg);
-      float ts = float(time_scale);
-      if (ImGui::SliderFloat("time scale", &ts, 0.25f, 8.0f, "%.2fx",
-                             ImGuiSliderFlags_Logarithmic))
-        time_scale = std::clamp(double(ts), 0.25, 8.0);
-      if (ImGui::Button(paused ? "resume" : "pause")) paused = !paused;
-      ImGui::SameLine();
-      if (ImGui::Button("reset")) input.reset = true;
-      ImGui::SameLine();
-      if (ImGui::Button("camera")) ++input.cycle_camera;
-      ImGui::SameLine();
-      if (ImGui::Button("F1 help")) show_help = !show_help;
-      ImGui::Separator();
-      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.2f, 1.0f), "physics");
-      ImGui::SameLine();
-      ImGui::TextColored(ImVec4(0.5f, 0.9f, 1.0f, 1.0f), "RAO ghost (last 30 s)");
-      plot_pair("heave m", heave, gheave, 0.5f);
-      plot_pair("roll deg", roll, groll, 1.0f);
-      plot_pair("pitch deg", pitch, gpitch, 0.5f);
-      if (!status.empty()) {
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 310.0f);
-        ImGui::TextWrapped("%s", status.c_str());
-        ImGui::PopTextWrapPos();
-      }
-      ImGui::End();
-
-      ImGui::SetNextWindowPos(ImVec2(float(ctx.width()) - 10.0f, 10), ImGuiCond_FirstUseEver,
-                              ImVec2(1.0f, 0.0f));
-      ImGui::Begin("Sea state", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-      bool apply = false;
-      apply |= ImGui::RadioButton("regular", &sea.type, 0);
-      ImGui::SameLine();
-      apply |= ImGui::RadioButton("seed generator", &sea.type, 1);
-      ImGui::SameLine();
-      apply |= ImGui::RadioButton("JONSWAP", &sea.type, 2);
-      auto edited = [&]() { apply |= ImGui::IsItemDeactivatedAfterEdit(); };
-      if (sea.type == 0) {
-        ImGui::SliderFloat("amplitude m", &sea.reg_amplitude, 0.0f, 5.0f), edited();
-        ImGui::SliderFloat("wavelength m", &sea.reg_wavelength, 10.0f, 400.0f), edited();
-        ImGui::SliderFloat("direction deg", &sea.reg_direction, 0.0f, 360.0f), edited();
-      } else if (sea.type == 1) {
-        ImGui::SliderInt("components N", &sea.seed_n, 1, 31), edited();
-        ImGui::SliderFloat("amplitude m", &sea.seed_amplitude, 0.0f, 5.0f), edited();
-        ImGui::SliderFloat("wavelength m", &sea.seed_wavelength, 10.0f, 400.0f), edited();
-        ImGui::SliderFloat("direction deg", &sea.seed_direction, 0.0f, 360.0f), edited();
-      } else {
-        ImGui::SliderFloat("Hs m", &sea.hs, 0.1f, 12.0f), edited();
-        ImGui::SliderFloat("Tp s", &sea.tp, 3.0f, 20.0f), edited();
-        ImGui::SliderFloat("gamma", &sea.gamma, 1.0f, 7.0f), edited();
-        ImGui::SliderFloat("direction deg", &sea.js_direction, 0.0f, 360.0f), edited();
-        ImGui::SliderFloat("spreading s", &sea.spreading, 0.0f, 30.0f), edited();
-        ImGui::SliderInt("components", &sea.js_components, 8, 256), edited();
-      }
-      apply |= ImGui::Button("apply");
-      ImGui::SameLine();
-      ImGui::TextDisabled("(applied on release)");
-      if (apply) {
-        try {
-          sim.set_sea(sea.spec());
-          ocean.reset();
-          ocean = std::make_unique<render::OceanAnimator>(*sim.field(), ospec);
-          const ocean::SeaSummary sm = sim.field()->summary();
-          char buf[160];
-          std::snprintf(buf, sizeof buf, "applied: %zu components, Hs %.2f m, Tp %.1f s",
-                        sim.field()->components().size(), sm.hs_m, sm.tp_s);
-          sea.message = buf;
-          sea.error = false;
-        } catch (const Error& e) {
-          sea.message = e.what();
-          sea.error = true;
-        }
-      }
-      if (!sea.message.empty()) {
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 300.0f);
-        if (sea.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.4f, 1));
-        ImGui::TextWrapped("%s%s", sea.error ? "rejected: " : "", sea.message.c_str());
-        if (sea.error) ImGui::PopStyleColor();
-        ImGui::PopTextWrapPos();
-      }
-      ImGui::End();
-
-      ImGui::SetNextWindowPos(ImVec2(float(ctx.width()) - 10.0f, float(ctx.height()) - 10.0f),
-                              ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
-      ImGui::Begin("Vessels", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-      ImGui::Text("%zu physics, %zu RAO traffic; selected %s", sim.vessel_count(),
-                  sim.traffic().size(), sim.vessel_name(sim.selected()).c_str());
-      if (ImGui::BeginCombo("hull", spawn_hulls.empty() ? "" : spawn_hulls[spawn_choice].c_str())) {
-        for (std::size_t i = 0; i < spawn_hulls.size(); ++i)
-          if (ImGui::Selectable(spawn_hulls[i].c_str(), int(i) == spawn_choice))
-            spawn_choice = int(i);
-        ImGui::EndCombo();
-      }
-      ImGui::SameLine();
-      if (ImGui::Button("spawn (N)")) ++input.spawn;
-      ImGui::End();
-
-      if (dis_net) dis_net->panel(view.camera, aspect);
-      if (show_help) {
-        ImGui::SetNextWindowPos(ImVec2(float(ctx.width()) * 0.5f - 200.0f, 80),
-                                ImGuiCond_Appearing);
-        ImGui::Begin("Keys (F1)", &show_help, ImGuiWindowFlags_AlwaysAutoResize);
-        ImGui::TextUnformatted(kHelp);
-        ImGui::End();
-      }
-      ui.render();
-
-      // --- screenshots: the frame as shown, panels included
-      const bool timed = shot_at >= 0.0 && !shot_at_done && sim.time() >= shot_at;
-      if (input.screenshot > 0 || timed) {
-        if (timed) shot_at_done = true;
-        input.screenshot = 0;
-        const fs::path p = numbered(shot_base, ++shots);
-        render::write_png(p, renderer.read_image());
-        status = "saved " + p.string();
-        std::fprintf(stderr, "seaway drive: screenshot %s\n", p.string().c_str());
-      }
-      ctx.swap();
-      draw_ms_sum += std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
+    // --- actions ------------------------------------------------------------------------------
+    if (actions.select != 0) {
+      sim.select_next(actions.select);
+      ui.status = "selected " + sim.vessel_name(sim.selected());
+      panels.clear();
     }
-  } catch (...) {
-    write_telemetry();  // keep what was recorded
-    throw;
+    for (; actions.spawn > 0; --actions.spawn) {
+      try {
+        const std::size_t k = sim.spawn(ui.spawn_hulls.at(std::size_t(ui.spawn_choice)));
+        sync_art();
+        sim.select(k);
+        panels.clear();
+        ui.status = "spawned and selected " + sim.vessel_name(k);
+      } catch (const Error& e) {
+        ui.status = e.what();
+      }
+    }
+    follow();
+    if (actions.throttle_steps != 0) {
+      if (sim.controllable_pitch())
+        sim.set_pitch_ratio(sim.pitch_ratio_cmd() + 0.1 * actions.throttle_steps);
+      else
+        sim.set_shaft_rpm(sim.shaft_rpm_cmd() + 0.1 * sim.max_rpm() * actions.throttle_steps);
+    }
+    if (actions.shaft_steps != 0)
+      sim.set_shaft_rpm(sim.shaft_rpm_cmd() + 0.1 * sim.max_rpm() * actions.shaft_steps);
+    if (actions.rudder_steps != 0)
+      sim.set_rudder_rad(sim.rudder_cmd_rad() + ocean::deg_to_rad(5.0) * actions.rudder_steps);
+    if (actions.amidships) sim.set_rudder_rad(0.0);
+    rig.mode = render::CameraMode((int(rig.mode) + actions.cycle_camera) % 4);
+    ui.camera = rig.mode;
+    if (actions.pause % 2) ui.paused = !ui.paused;
+    ui.time_scale =
+        std::clamp(ui.time_scale * std::pow(2.0, actions.faster - actions.slower), 0.25, 8.0);
+    if (actions.help % 2) ui.show_help = !ui.show_help;
+    if (actions.wireframe % 2) wireframe = !wireframe;
+    if (actions.reset) {
+      sim.reset();
+      sync_art();
+      follow();
+      ++run;  // the log keeps the earlier runs (t_s restarts at 0 with a new run number)
+      panels.clear();
+      record();
+      loop.restart(sim);
+    }
+    if (rig.mode == render::CameraMode::kOrbit && !imgui.wants_mouse()) {
+      const render::PointerState p = ctx.pointer();
+      if (p.left_down) {
+        rig.orbit_yaw_rad += 0.005 * (p.x - mouse_x0);
+        rig.orbit_pitch_rad = std::clamp(rig.orbit_pitch_rad + 0.005 * (p.y - mouse_y0), 0.02, 1.5);
+      }
+      mouse_x0 = p.x;
+      mouse_y0 = p.y;
+      rig.orbit_distance_m =
+          std::clamp(rig.orbit_distance_m * std::pow(0.9, actions.scroll), 30.0, 3000.0);
+    }
+    const int screenshot_keys = actions.screenshot;
+    actions.clear();
+
+    // --- physics: fixed substeps in real time × time scale ----------------------------------
+    const auto p0 = Clock::now();
+    const double sim_t0 = sim.time();
+    if (!ui.paused) loop.advance(sim, wall_dt, ui.time_scale, record);
+    if (dis_net) dis_net->update(sim);
+    ui.phys_ms = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
+    phys_ms_sum += ui.phys_ms;
+    ++frames_total;
+    const auto d0 = Clock::now();
+    acc_sim += sim.time() - sim_t0;
+    acc_wall += wall_dt;
+    ++acc_frames;
+    if (acc_wall >= 1.0) {
+      ui.fps = acc_frames / acc_wall;
+      ui.rtf = acc_sim / acc_wall;
+      if (std::chrono::duration<double>(now - t_start).count() > 3.0) {
+        fps_sum += ui.fps;
+        ++fps_n;
+      }
+      acc_wall = acc_sim = 0.0;
+      acc_frames = 0;
+    }
+
+    // --- scene ----------------------------------------------------------------------------------
+    const engine::VesselState vs = sim.ship_state();
+    render::SceneView view;
+    view.camera = vessel_camera(rig, sim.hull(), vs.pose.R_WB, vs.pose.p_WB);
+    const double aspect = double(ctx.width()) / double(std::max(1, ctx.height()));
+    ocean->request(sim.time(), view.camera.eye_W);
+    view.ocean = &ocean->view(view.camera, aspect, wireframe);
+    for (std::size_t i = 0; i < sim.vessel_count(); ++i)
+      art.instances(vessel_art[i], sim.vessel_pose(i), own_palette(), view.meshes);
+    const std::vector<HullPose> tp = sim.traffic_poses();
+    for (std::size_t i = 0; i < tp.size(); ++i)
+      art.instances(traffic_art[i], tp[i], traffic_palette(), view.meshes);
+    if (sim.has_ghost())
+      art.instances(vessel_art[sim.selected()], sim.ghost_pose(), ghost_palette(0.35f),
+                    view.meshes);
+    if (dis_net) dis_net->draw(renderer, view.meshes);
+    renderer.draw(view);
+
+    // --- panels ---------------------------------------------------------------------------------
+    imgui.new_frame();
+    if (panels.draw(sim, last, ui, actions, ctx.width(), ctx.height())) {
+      ocean.reset();  // the sea changed: a new surface for the new field
+      ocean = std::make_unique<render::OceanAnimator>(*sim.field(), ospec);
+    }
+    if (dis_net) dis_net->panel(view.camera, aspect);
+    imgui.render();
+
+    // --- screenshots: the frame as shown, panels included
+    const bool timed = flags.shot_at_s >= 0.0 && !shot_at_done && sim.time() >= flags.shot_at_s;
+    if (screenshot_keys > 0 || timed) {
+      if (timed) shot_at_done = true;
+      const fs::path p = numbered(flags.shot_base, ++shots);
+      render::write_png(p, renderer.read_image());
+      ui.status = "saved " + p.string();
+      std::fprintf(stderr, "seaway drive: screenshot %s\n", p.string().c_str());
+    }
+    ctx.swap();
+    draw_ms_sum += std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
   }
-  write_telemetry();
+  if (!interrupted) interrupted = interrupt_signal();
+  if (telemetry) telemetry->close();  // a failed write says so (and exits 1)
   std::fprintf(stderr,
                "seaway drive: %.1f s simulated, mean %.1f fps (physics %.1f ms, scene + draw + "
                "panels %.1f ms a frame), %zu telemetry rows, %llu ocean frames (%.1f ms each on "
                "their thread)\n",
-               sim.time(), fps_n ? fps_sum / fps_n : fps, phys_ms_sum / std::max(1L, frames_total),
-               draw_ms_sum / std::max(1L, frames_total), log.size(),
-               static_cast<unsigned long long>(ocean->frames_animated()),
+               sim.time(), fps_n ? fps_sum / fps_n : ui.fps,
+               phys_ms_sum / std::max(1L, frames_total), draw_ms_sum / std::max(1L, frames_total),
+               rows, static_cast<unsigned long long>(ocean->frames_animated()),
                ocean->mean_animate_ms());
+  if (interrupted) {
+    std::fprintf(stderr, "seaway drive: interrupted (%s)%s%s\n", signal_name(interrupted),
+                 telemetry ? ": telemetry finished in " : "",
+                 telemetry ? telemetry->path().c_str() : "");
+    exit_interrupted(interrupted);  // 130 / 143; the RAO builds still running are not waited for
+  }
   return 0;
 }
 

@@ -16,6 +16,7 @@
 #include "apps/snapshot_scene.h"
 #include "core/error.h"
 #include "engine/scenario.h"
+#include "ocean/angles.h"
 #include "render/cameras.h"
 #include "render/context.h"
 #include "render/image.h"
@@ -239,13 +240,13 @@ int cmd_snapshot(const std::vector<std::string>& args) {
     nlohmann::json vs = nlohmann::json::array();
     for (std::size_t i = 0; i < scene.scenario().vessels.size(); ++i) {
       const CapturedVessel& c = scene.vessel(i, t0);
-      const double hdg = render::heading_of(c.R_WB) * 180.0 / M_PI;
+      const double hdg = ocean::rad_to_deg(ocean::compass_heading_of(c.R_WB));
       vs.push_back({{"name", scene.scenario().vessels[i].name},
                     {"hull", scene.scenario().vessels[i].hull->name},
                     {"x_m", c.p_WB.x()},
                     {"y_m", c.p_WB.y()},
                     {"z_m", c.p_WB.z()},
-                    {"heading_deg", std::fmod(hdg + 360.0, 360.0)},
+                    {"heading_deg", hdg},
                     {"speed_m_s", c.v_WB.dot(c.R_WB.col(0))}});
     }
     j["vessels"] = vs;

@@ -9,14 +9,12 @@
 #include "buoyancy/encounter.h"
 #include "core/error.h"
 #include "engine/runner.h"
+#include "ocean/angles.h"
 #include "ocean/constants.h"
-#include "render/cameras.h"
 
 namespace seaway::apps {
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 std::string hull_key(const buoyancy::Hull& h) { return h.name + "|" + h.source; }
 
@@ -27,9 +25,6 @@ double plan_radius(const buoyancy::Hull& h) {
 }
 
 }  // namespace
-
-double roll_of(const Eigen::Matrix3d& R) { return std::atan2(R(2, 1), R(2, 2)); }
-double pitch_of(const Eigen::Matrix3d& R) { return std::asin(std::clamp(-R(2, 0), -1.0, 1.0)); }
 
 std::string telemetry_csv_header() {
   return "t_s,x_m,y_m,speed_m_s,heading_deg,rudder_cmd_deg,rudder_deg,shaft_rpm_cmd,shaft_rpm,"
@@ -73,24 +68,19 @@ DriveSim::Vessel DriveSim::make_vessel(const engine::VesselSpec& spec) const {
   v.commands = spec.schedule;
   v.manoeuvre = spec.manoeuvre;
   v.rest = rest_pose(*spec.hull, rho_, g_);
-  const Eigen::Matrix3d R_rest = heading_rotation(spec.heading_rad) * v.rest.R_att;
-  v.rest_roll = roll_of(R_rest);
-  v.rest_pitch = pitch_of(R_rest);
+  const ocean::Attitude a_rest =
+      ocean::attitude_of(ocean::heading_rotation(spec.heading_rad) * v.rest.R_att);
+  v.rest_roll = a_rest.roll_rad;
+  v.rest_pitch = a_rest.pitch_rad;
   return v;
 }
 
 void DriveSim::add_to_world(Vessel& v) {
   const int i = world_->add_vessel(*v.hull, v.name, v.start, v.start_twist);
-  v.controls = v.start_controls;
-  v.schedule = engine::Schedule(v.commands);
-  v.pilot.reset();
-  if (v.manoeuvre.type == engine::ManoeuvreType::kZigZag)
-    v.pilot.emplace(v.manoeuvre.start_s, v.manoeuvre.rudder_rad, v.manoeuvre.switch_rad,
-                    v.manoeuvre.to_starboard);
-  v.heading = render::heading_of(v.start.R_WB);
-  v.manual = false;
-  v.schedule.advance(world_->time(), v.controls);
-  world_->set_controls_settled(i, v.controls);  // already under way, as in seaway run
+  helms_.emplace_back(v.start_controls, v.commands, v.manoeuvre,
+                      ocean::compass_heading_of(v.start.R_WB));
+  // already under way, as in seaway run
+  world_->set_controls_settled(i, helms_.back().settle(world_->time()));
 }
 
 void DriveSim::reset() {
@@ -101,6 +91,8 @@ void DriveSim::reset() {
   world_.swap(world);  // the old world goes before the spawned hulls it refers to
   world.reset();
   vessels_.clear();
+  helms_.clear();
+  for (auto& [key, e] : rao_) e.linear_since_s = -1e300;  // time restarts: no blend across it
   spawn_count_ = 0;
   for (const engine::VesselSpec& s : scenario_.vessels) {
     vessels_.push_back(make_vessel(s));
@@ -111,26 +103,11 @@ void DriveSim::reset() {
 
 void DriveSim::step(int n) {
   for (int k = 0; k < n; ++k) {
-    const double t = world_->time();
-    for (std::size_t i = 0; i < vessels_.size(); ++i) {
-      Vessel& v = vessels_[i];
-      if (v.manual) continue;
-      bool changed = v.schedule.advance(t, v.controls);
-      if (v.pilot) {
-        const double r = v.pilot->rudder(t, v.heading);
-        if (!std::isnan(r) && r != v.controls.rudder_rad) {
-          v.controls.rudder_rad = r;
-          changed = true;
-        }
-      }
-      if (changed) world_->set_controls(static_cast<int>(i), v.controls);
-    }
+    engine::helm_command(*world_, helms_);  // the helm stage, as in seaway run
     world_->step();
-    for (std::size_t i = 0; i < vessels_.size(); ++i)
-      if (vessels_[i].pilot && !vessels_[i].manual)
-        vessels_[i].heading = engine::unwrap_heading(
-            vessels_[i].heading, render::heading_of(world_->state(int(i)).pose.R_WB));
+    engine::helm_observe(*world_, helms_);
   }
+  for (auto& [key, e] : rao_) (void)rao_for(e.hull);  // a linear model that arrived blends in now
 }
 
 double DriveSim::time() const { return world_->time(); }
@@ -148,7 +125,7 @@ void DriveSim::select_next(int direction) {
 std::size_t DriveSim::spawn(const std::string& hull_name) {
   auto hull = std::make_shared<const buoyancy::Hull>(buoyancy::load_hull(hull_name));
   const engine::VesselState s = world_->state(int(selected_));
-  const double psi = render::heading_of(s.pose.R_WB);
+  const double psi = ocean::compass_heading_of(s.pose.R_WB);
   const double r_new = plan_radius(*hull), r_sel = plan_radius(*sel().hull);
   const double gap =
       std::max(20.0, 0.25 * std::max(hull->extent_m().x(), sel().hull->extent_m().x()));
@@ -197,10 +174,9 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   return vessels_.size() - 1;
 }
 
-void DriveSim::take_helm() {
-  Vessel& v = sel();
-  v.manual = true;
-  world_->set_controls(int(selected_), v.controls);
+void DriveSim::take_helm(const engine::Controls& c) {
+  helms_.at(selected_).take(c);
+  world_->set_controls(int(selected_), c);
 }
 
 double DriveSim::max_rpm() const {
@@ -223,25 +199,28 @@ double DriveSim::max_pitch_ratio() const {
   return 0.0;
 }
 double DriveSim::pitch_ratio_cmd() const {
-  const Vessel& v = sel();
-  if (!std::isnan(v.controls.pitch_ratio)) return v.controls.pitch_ratio;
-  return v.hull->propellers.empty() ? 0.0 : v.hull->propellers.front().pitch_ratio;
+  const double cmd = helm().controls().pitch_ratio;
+  if (!std::isnan(cmd)) return cmd;
+  return sel().hull->propellers.empty() ? 0.0 : sel().hull->propellers.front().pitch_ratio;
 }
 
 void DriveSim::set_shaft_rpm(double rpm) {
-  sel().controls.shaft_rpm = std::clamp(rpm, -0.5 * max_rpm(), max_rpm());
-  take_helm();
+  engine::Controls c = helm().controls();
+  c.shaft_rpm = std::clamp(rpm, -0.5 * max_rpm(), max_rpm());
+  take_helm(c);
 }
 
 void DriveSim::set_rudder_rad(double rad) {
-  sel().controls.rudder_rad = std::clamp(rad, -max_rudder_rad(), max_rudder_rad());
-  take_helm();
+  engine::Controls c = helm().controls();
+  c.rudder_rad = std::clamp(rad, -max_rudder_rad(), max_rudder_rad());
+  take_helm(c);
 }
 
 void DriveSim::set_pitch_ratio(double p_d) {
   if (!controllable_pitch()) return;
-  sel().controls.pitch_ratio = std::clamp(p_d, min_pitch_ratio(), max_pitch_ratio());
-  take_helm();
+  engine::Controls c = helm().controls();
+  c.pitch_ratio = std::clamp(p_d, min_pitch_ratio(), max_pitch_ratio());
+  take_helm(c);
 }
 
 void DriveSim::set_sea(const ocean::SeaStateSpec& spec) {
@@ -283,7 +262,10 @@ const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h)
   if (e.pending.valid() &&
       e.pending.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     e.linear = e.pending.get();
-    if (e.linear) e.linear->bind(*field_);
+    if (e.linear) {
+      e.linear->bind(*field_);
+      e.linear_since_s = world_->time();
+    }
   }
   return e.linear ? e.linear.get() : e.closed.get();
 }
@@ -304,13 +286,31 @@ RaoModel DriveSim::ghost_model() const {
   return r ? r->model() : RaoModel::kClosedForm;
 }
 
+std::optional<buoyancy::RaoMotion> DriveSim::rao_motion(
+    const std::shared_ptr<const buoyancy::Hull>& h, const Eigen::Vector2d& xy, double heading_rad,
+    double speed_m_s, double t) const {
+  const RaoShip* r = rao_for(h);
+  if (!r) return std::nullopt;
+  buoyancy::RaoMotion m = r->motion(xy, heading_rad, speed_m_s, t);
+  const RaoEntry& e = rao_.at(hull_key(*h));
+  const double since = t - e.linear_since_s;
+  if (r == e.linear.get() && e.closed && since < kGhostBlendSeconds) {
+    // crossfade x = (1 − w) x_closed + w x_linear, w = 3s² − 2s³ (s = since / T_blend):
+    // continuous, with zero slope at both ends, so the ghost neither steps nor kinks
+    const double s = std::clamp(since / kGhostBlendSeconds, 0.0, 1.0), w = s * s * (3 - 2 * s);
+    const buoyancy::RaoMotion c = e.closed->motion(xy, heading_rad, speed_m_s, t);
+    for (std::size_t k = 0; k < m.x.size(); ++k) m.x[k] = (1 - w) * c.x[k] + w * m.x[k];
+  }
+  return m;
+}
+
 HullPose DriveSim::ghost_pose() const {
-  const RaoShip* r = rao_for(sel().hull);
   const engine::VesselState s = ship_state();
-  if (!r) return hull_pose(*sel().hull, s.pose.R_WB, s.pose.p_WB);
-  const double hdg = render::heading_of(s.pose.R_WB);
+  const double hdg = ocean::compass_heading_of(s.pose.R_WB);
   const double u = s.twist.v_WB.dot(s.pose.R_WB.col(0));
-  return r->pose(s.pose.p_WB.head<2>(), hdg, u, world_->time());
+  const auto m = rao_motion(sel().hull, s.pose.p_WB.head<2>(), hdg, u, world_->time());
+  if (!m) return hull_pose(*sel().hull, s.pose.R_WB, s.pose.p_WB);
+  return rao_for(sel().hull)->pose(*m, s.pose.p_WB.head<2>(), hdg);
 }
 
 std::vector<HullPose> DriveSim::traffic_poses() const {
@@ -319,12 +319,11 @@ std::vector<HullPose> DriveSim::traffic_poses() const {
   for (const TrafficShip& s : traffic_) {
     const Eigen::Vector2d d(std::sin(s.heading_rad), std::cos(s.heading_rad));
     const Eigen::Vector2d p = s.p0_m + s.speed_m_s * t * d;
-    const RaoShip* r = rao_for(s.hull);
-    if (r) {
-      out.push_back(r->pose(p, s.heading_rad, s.speed_m_s, t));
+    if (const auto m = rao_motion(s.hull, p, s.heading_rad, s.speed_m_s, t)) {
+      out.push_back(rao_for(s.hull)->pose(*m, p, s.heading_rad));
     } else {  // no closed form: at rest, level
       const RestPose rp = rest_pose(*s.hull, rho_, g_);
-      const Eigen::Matrix3d R = heading_rotation(s.heading_rad) * rp.R_att;
+      const Eigen::Matrix3d R = ocean::heading_rotation(s.heading_rad) * rp.R_att;
       out.push_back(hull_pose(*s.hull, R, Eigen::Vector3d(p.x(), p.y(), rp.z_G_m)));
     }
   }
@@ -340,17 +339,18 @@ TelemetrySample DriveSim::sample(std::size_t i) const {
   o.x_m = s.pose.p_WB.x();
   o.y_m = s.pose.p_WB.y();
   o.speed_m_s = s.twist.v_WB.head<2>().norm();
-  const double hdg = render::heading_of(s.pose.R_WB);
-  o.heading_deg = std::fmod(hdg * kDeg + 360.0, 360.0);
-  o.rudder_cmd_deg = v.controls.rudder_rad * kDeg;
+  const double hdg = ocean::compass_heading_of(s.pose.R_WB);
+  o.heading_deg = ocean::rad_to_deg(hdg);  // [0, 360)
+  const engine::Controls& ctl = helms_.at(i).controls();
+  o.rudder_cmd_deg = ocean::rad_to_deg(ctl.rudder_rad);
   const engine::Actuators& act = world_->actuators(static_cast<int>(i));
-  if (!act.rudders().empty()) o.rudder_deg = act.rudders().front().angle_rad * kDeg;
-  o.shaft_rpm_cmd = v.controls.shaft_rpm;
+  if (!act.rudders().empty()) o.rudder_deg = ocean::rad_to_deg(act.rudders().front().angle_rad);
+  o.shaft_rpm_cmd = ctl.shaft_rpm;
   if (!act.propellers().empty()) {
     o.shaft_rpm = act.propellers().front().rpm;
     o.pitch_ratio = act.propellers().front().pitch_ratio;
   }
-  o.pitch_ratio_cmd = std::isnan(v.controls.pitch_ratio) ? o.pitch_ratio : v.controls.pitch_ratio;
+  o.pitch_ratio_cmd = std::isnan(ctl.pitch_ratio) ? o.pitch_ratio : ctl.pitch_ratio;
   for (const auto& p : act.propellers()) o.thrust_kn += p.thrust_n / 1000.0;
   // ω_e = ω − k U cos μ of the largest component (buoyancy/encounter.h)
   const double u = s.twist.v_WB.dot(s.pose.R_WB.col(0));
@@ -361,13 +361,13 @@ TelemetrySample DriveSim::sample(std::size_t i) const {
     o.encounter_rad_s = std::abs(buoyancy::encounter_frequency(
         dom->omega_rad_s, dom->k_rad_m, u, buoyancy::encounter_angle(hdg, dom->direction_rad)));
   o.heave_m = s.pose.p_WB.z() - v.rest.z_G_m;
-  o.roll_deg = (roll_of(s.pose.R_WB) - v.rest_roll) * kDeg;
-  o.pitch_deg = (pitch_of(s.pose.R_WB) - v.rest_pitch) * kDeg;
-  if (const RaoShip* r = rao_for(v.hull)) {
-    const buoyancy::RaoMotion m = r->motion(s.pose.p_WB.head<2>(), hdg, u, o.t_s);
-    o.ghost_heave_m = m.heave();
-    o.ghost_roll_deg = m.roll() * kDeg;
-    o.ghost_pitch_deg = m.pitch() * kDeg;
+  const ocean::Attitude att = ocean::attitude_of(s.pose.R_WB);
+  o.roll_deg = ocean::rad_to_deg(att.roll_rad - v.rest_roll);
+  o.pitch_deg = ocean::rad_to_deg(att.pitch_rad - v.rest_pitch);
+  if (const auto m = rao_motion(v.hull, s.pose.p_WB.head<2>(), hdg, u, o.t_s)) {
+    o.ghost_heave_m = m->heave();
+    o.ghost_roll_deg = ocean::rad_to_deg(m->roll());
+    o.ghost_pitch_deg = ocean::rad_to_deg(m->pitch());
   }
   return o;
 }

@@ -20,6 +20,7 @@
 
 #include "apps/vessel_art.h"
 #include "buoyancy/hull.h"
+#include "engine/helm.h"
 #include "engine/manoeuvres.h"
 #include "engine/scenario.h"
 #include "engine/schedule.h"
@@ -91,7 +92,7 @@ class DriveSim {
   const std::string& vessel_name(std::size_t i) const { return vessels_.at(i).name; }
   const buoyancy::Hull& vessel_hull(std::size_t i) const { return *vessels_.at(i).hull; }
   /// True once the helm has commanded vessel i (its schedule and pilot no longer apply).
-  bool manual(std::size_t i) const { return vessels_.at(i).manual; }
+  bool manual(std::size_t i) const { return helms_.at(i).manual(); }
   bool spawned(std::size_t i) const { return vessels_.at(i).spawned; }
   std::size_t selected() const { return selected_; }
   void select(std::size_t i);
@@ -106,8 +107,8 @@ class DriveSim {
   void set_shaft_rpm(double rpm);    ///< clamped to [−½ max, max]
   void set_rudder_rad(double rad);   ///< > 0 to port; clamped to the rudder's limit
   void set_pitch_ratio(double p_d);  ///< controllable pitch only: clamped to the pitch range
-  double shaft_rpm_cmd() const { return sel().controls.shaft_rpm; }
-  double rudder_cmd_rad() const { return sel().controls.rudder_rad; }
+  double shaft_rpm_cmd() const { return helm().controls().shaft_rpm; }
+  double rudder_cmd_rad() const { return helm().controls().rudder_rad; }
   /// P/D command (the propeller's P/D until one is given; 0 without a propeller).
   double pitch_ratio_cmd() const;
   double max_rpm() const;
@@ -115,7 +116,7 @@ class DriveSim {
   bool controllable_pitch() const;
   double min_pitch_ratio() const;
   double max_pitch_ratio() const;
-  engine::Controls controls(std::size_t i) const { return vessels_.at(i).controls; }
+  engine::Controls controls(std::size_t i) const { return helms_.at(i).controls(); }
 
   // --- sea ----------------------------------------------------------------------------------
   /// Replaces the sea (World, ghosts, traffic; the app rebuilds its ocean surface from
@@ -137,8 +138,11 @@ class DriveSim {
   /// The selected vessel's RAO ghost (false when the closed form does not apply to its hull).
   bool has_ghost() const;
   /// Which RAOs the selected vessel's ghost uses now (kClosedForm until the linear model's
-  /// background build is done; meaningless without a ghost).
+  /// background build is done; meaningless without a ghost). When the linear model arrives
+  /// the ghost (and RAO traffic of that hull) crossfades from the closed form to it over
+  /// kGhostBlendSeconds of simulated time, so it takes no step.
   RaoModel ghost_model() const;
+  static constexpr double kGhostBlendSeconds = 10.0;
   HullPose ghost_pose() const;
   std::vector<HullPose> traffic_poses() const;
   const std::vector<TrafficShip>& traffic() const { return traffic_; }
@@ -152,19 +156,17 @@ class DriveSim {
     std::shared_ptr<const buoyancy::Hull> hull;
     buoyancy::Pose start;
     buoyancy::Twist start_twist;
-    engine::Controls start_controls, controls;
+    engine::Controls start_controls;
     std::vector<engine::ControlCommand> commands;
     engine::Manoeuvre manoeuvre;
-    engine::Schedule schedule;
-    std::optional<engine::ZigZagPilot> pilot;
-    double heading = 0.0;  // unwrapped compass heading (zig-zag pilot)
-    bool manual = false, spawned = false;
+    bool spawned = false;
     RestPose rest;
     double rest_roll = 0.0, rest_pitch = 0.0;
   };
   const Vessel& sel() const { return vessels_.at(selected_); }
   Vessel& sel() { return vessels_.at(selected_); }
-  void take_helm();  // the selected vessel leaves its schedule
+  const engine::Helm& helm() const { return helms_.at(selected_); }
+  void take_helm(const engine::Controls& c);  // the selected vessel leaves its schedule
   void add_to_world(Vessel& v);
   Vessel make_vessel(const engine::VesselSpec& spec) const;
   /// The hull's RAO vessel: the closed form at once, the linear model (with roll) once its
@@ -174,22 +176,26 @@ class DriveSim {
     std::shared_ptr<const buoyancy::Hull> hull;  // kept alive: the RaoShips refer to it
     std::unique_ptr<RaoShip> closed, linear;
     std::future<std::unique_ptr<RaoShip>> pending;  // the linear build, off the frame loop
+    double linear_since_s = -1e300;                 // simulation time the linear model arrived
   };
+  /// The RAO motion of a hull's kinematic vessel at (xy, heading, speed, t): the model
+  /// rao_for() gives, crossfaded from the closed form while the linear model blends in.
+  /// Null when the hull has no RAO vessel.
+  std::optional<buoyancy::RaoMotion> rao_motion(const std::shared_ptr<const buoyancy::Hull>& h,
+                                                const Eigen::Vector2d& xy, double heading_rad,
+                                                double speed_m_s, double t) const;
 
   engine::Scenario scenario_;
   ocean::SeaStateSpec spec_;
   std::shared_ptr<const ocean::WaveField> field_;
   std::unique_ptr<engine::World> world_;
   std::vector<Vessel> vessels_;
+  std::vector<engine::Helm> helms_;  // helms_[i] drives vessels_[i] (engine/helm.h)
   std::vector<TrafficShip> traffic_;
   mutable std::map<std::string, RaoEntry> rao_;  // by hull name|source
   std::size_t selected_ = 0;
   int spawn_count_ = 0;
   double substep_ = 0.0, rho_ = 1025.0, g_ = 9.81;
 };
-
-/// Roll (about body x, starboard down > 0) and pitch (bow down > 0) of a rotation [rad].
-double roll_of(const Eigen::Matrix3d& R_WB);
-double pitch_of(const Eigen::Matrix3d& R_WB);
 
 }  // namespace seaway::apps

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "engine/runner.h"
+#include "ocean/angles.h"
 #include "ocean/constants.h"
 
 namespace seaway::apps {
@@ -121,7 +122,7 @@ buoyancy::RaoMotion SnapshotScene::ghost_motion(double t) const {
   const CapturedVessel& c = vessel(0, t);
   const Eigen::Vector3d g = ghost_g_W(t);
   const double u = c.v_WB.dot(c.R_WB.col(0));
-  return ghost_->motion(g.head<2>(), render::heading_of(c.R_WB), u, times_[frame_index(t)]);
+  return ghost_->motion(g.head<2>(), ocean::compass_heading_of(c.R_WB), u, times_[frame_index(t)]);
 }
 
 HullPose SnapshotScene::ghost_pose(double t) const {
@@ -129,7 +130,7 @@ HullPose SnapshotScene::ghost_pose(double t) const {
   if (!ghost_) return hull_pose(hull(), c.R_WB, c.p_WB);  // no closed form: the vessel itself
   const Eigen::Vector3d g = ghost_g_W(t);
   const double u = c.v_WB.dot(c.R_WB.col(0));
-  return ghost_->pose(g.head<2>(), render::heading_of(c.R_WB), u, times_[frame_index(t)]);
+  return ghost_->pose(g.head<2>(), ocean::compass_heading_of(c.R_WB), u, times_[frame_index(t)]);
 }
 
 render::Camera SnapshotScene::camera(render::CameraMode mode) const {

@@ -9,6 +9,7 @@
 #include "config/sea_state_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
+#include "ocean/angles.h"
 #include "ocean/constants.h"
 
 namespace seaway::apps {
@@ -44,7 +45,6 @@ engine::Scenario load_app_scenario(const std::string& name_or_path, const std::s
   if (std::isfinite(heading_deg)) s.vessels.front().heading_rad = ocean::deg_to_rad(heading_deg);
   return s;
 }
-
 
 HullPose hull_pose(const buoyancy::Hull& hull, const Eigen::Matrix3d& R_WB,
                    const Eigen::Vector3d& p_WB) {
@@ -84,11 +84,6 @@ void split_at(const buoyancy::TriMesh& m, double z, render::MeshData& below,
     render::MeshData& d = zc < z ? below : above;
     d.indices.insert(d.indices.end(), {t[0], t[1], t[2]});
   }
-}
-
-Eigen::Matrix3d heading_rotation(double heading_rad) {
-  // body x toward compass heading ψ: Rz(π/2 − ψ) (world x east, y north)
-  return Eigen::AngleAxisd(0.5 * M_PI - heading_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 RestPose rest_pose(const buoyancy::Hull& hull, double rho, double g) {
@@ -205,8 +200,12 @@ buoyancy::RaoMotion RaoShip::motion(const Eigen::Vector2d& xy, double heading_ra
 
 HullPose RaoShip::pose(const Eigen::Vector2d& xy, double heading_rad, double speed_m_s,
                        double t) const {
-  const buoyancy::RaoMotion m = motion(xy, heading_rad, speed_m_s, t);
-  const Eigen::Matrix3d R0 = heading_rotation(heading_rad) * rest_.R_att;
+  return pose(motion(xy, heading_rad, speed_m_s, t), xy, heading_rad);
+}
+
+HullPose RaoShip::pose(const buoyancy::RaoMotion& m, const Eigen::Vector2d& xy,
+                       double heading_rad) const {
+  const Eigen::Matrix3d R0 = ocean::heading_rotation(heading_rad) * rest_.R_att;
   // roll about the body x axis, pitch (bow down > 0) about the body y axis, heave along z
   const Eigen::Matrix3d R =
       (Eigen::AngleAxisd(m.roll(), R0.col(0)) * Eigen::AngleAxisd(m.pitch(), R0.col(1)))
@@ -243,6 +242,7 @@ render::CameraRig rig_for(const buoyancy::Hull& hull, render::CameraMode mode) {
   if (!ship120_family(hull)) {
     rig.chase_distance_m *= s;
     rig.chase_height_m *= s;
+    rig.chase_look_ahead_m *= s;
     rig.orbit_distance_m *= s;
   }
   return rig;
@@ -253,12 +253,12 @@ render::Camera periscope_camera(const render::CameraRig& rig, const buoyancy::Hu
   // a submarine's periscope off the vessel's starboard bow (bearing heading + 0.6 rad from
   // the vessel), looking at it
   const double range = ship120_family(hull) ? 700.0 : std::max(60.0, 700.0 * length_scale(hull));
-  const double bearing = render::heading_of(R_WB) + 0.6;
+  const double bearing = ocean::compass_heading_of(R_WB) + 0.6;
   const Eigen::Vector3d obs =
       p_WB + range * Eigen::Vector3d(std::sin(bearing), std::cos(bearing), 0.0);
   render::CameraRig r2 = rig;
   r2.look_pitch_rad = 0.0;
-  render::Camera c = render::camera_for(r2, heading_rotation(bearing + M_PI), obs);
+  render::Camera c = render::camera_for(r2, ocean::heading_rotation(bearing + M_PI), obs);
   c.far_m = 20000.0;
   return c;
 }

@@ -37,7 +37,6 @@ inline constexpr const char* kDefaultScenario = "default_drive";
 engine::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
                                    double heading_deg = NAN);
 
-
 /// A pose for drawing: the hull frame H (origin on the keel amidships) in the world.
 struct HullPose {
   Eigen::Matrix3d R_WH = Eigen::Matrix3d::Identity();
@@ -120,6 +119,8 @@ class RaoShip {
   /// The hull-frame pose of the RAO vessel with G over (x, y): rest pose, heaved, rolled about
   /// the body x axis and pitched (bow down > 0) about the body y axis.
   HullPose pose(const Eigen::Vector2d& xy, double heading_rad, double speed_m_s, double t) const;
+  /// The same pose for a given motion m (e.g. a blend of two models' motions).
+  HullPose pose(const buoyancy::RaoMotion& m, const Eigen::Vector2d& xy, double heading_rad) const;
   const RestPose& rest() const { return rest_; }
 
  private:
@@ -135,12 +136,10 @@ class RaoShip {
 std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull, double rho, double g,
                                     const ocean::WaveField& field);
 
-/// Compass heading ψ → the rotation taking body x to it: Rz(π/2 − ψ).
-Eigen::Matrix3d heading_rotation(double heading_rad);
-
 /// Camera rig for a hull: ship120 (and its variants) on the starboard bridge wing as before;
 /// other hulls on a generic starboard wing above the deck; chase and orbit distances scaled
-/// to the hull's length (ship120: chase 120 m astern 35 m up, orbit 150 m).
+/// to the hull's length (ship120: chase 200 m astern of G, 80 m up, looking at the sea 200 m ahead
+/// of G — over the superstructure; orbit 150 m).
 render::CameraRig rig_for(const buoyancy::Hull& hull, render::CameraMode mode);
 /// The periscope camera of a rig: 1.5 m above the sea, off the vessel's starboard bow (700 m
 /// for ship120, scaled to the length), looking at it.

@@ -8,7 +8,6 @@ namespace seaway::engine {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 const char* const kAxes[6] = {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"};
 const char* const kKinds[7] = {
     "pressure", "drag", "damping", "propeller", "rudder", "external", "added_mass_coriolis"};
@@ -28,17 +27,6 @@ void put_body(std::vector<double>& s, const Eigen::Matrix3d& R, const Eigen::Vec
 }
 
 }  // namespace
-
-Attitude attitude_of(const Eigen::Matrix3d& R) {
-  Attitude a;
-  a.roll_rad = std::atan2(R(2, 1), R(2, 2));
-  a.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  // compass heading of body x: atan2(east, north)
-  double h = std::atan2(R(0, 0), R(1, 0));
-  if (h < 0.0) h += 2.0 * M_PI;
-  a.heading_rad = h;
-  return a;
-}
 
 std::vector<std::string> recording_columns() {
   std::vector<std::string> c;
@@ -75,13 +63,13 @@ void append_recording_values(const World& world, int i, std::vector<double>& v) 
   const Eigen::Matrix3d& R = s.pose.R_WB;
   const Attitude a = attitude_of(R);
   for (int k = 0; k < 3; ++k) v.push_back(s.pose.p_WB[k]);
-  v.push_back(a.roll_rad * kDeg);
-  v.push_back(a.pitch_rad * kDeg);
-  v.push_back(a.heading_rad * kDeg);
+  v.push_back(ocean::rad_to_deg(a.roll_rad));
+  v.push_back(ocean::rad_to_deg(a.pitch_rad));
+  v.push_back(ocean::rad_to_deg(a.heading_rad));
   const Eigen::Vector3d v_B = R.transpose() * s.twist.v_WB;
   const Eigen::Vector3d w_B = R.transpose() * s.twist.w_WB;
   for (int k = 0; k < 3; ++k) v.push_back(v_B[k]);
-  for (int k = 0; k < 3; ++k) v.push_back(w_B[k] * kDeg);
+  for (int k = 0; k < 3; ++k) v.push_back(ocean::rad_to_deg(w_B[k]));
   // forces by kind, all in body axes about G
   put_body(v, R, s.hydro.pressure.force_W, s.hydro.pressure.torque_W);
   put_body(v, R, s.hydro.pressure_drag.force_W + s.hydro.friction.force_W,
@@ -95,7 +83,7 @@ void append_recording_values(const World& world, int i, std::vector<double>& v) 
   put_body(v, R, s.external.force_W, s.external.torque_W);
   put_body(v, R, s.added_mass_coriolis.force_W, s.added_mass_coriolis.torque_W);
   v.push_back(s.controls.shaft_rpm);
-  v.push_back(s.controls.rudder_rad * kDeg);
+  v.push_back(ocean::rad_to_deg(s.controls.rudder_rad));
   const Actuators& ac = world.actuators(i);
   double rpm = 0.0, thrust = 0.0;
   for (const auto& p : ac.propellers()) {
@@ -103,7 +91,7 @@ void append_recording_values(const World& world, int i, std::vector<double>& v) 
     thrust += p.thrust_n;
   }
   v.push_back(rpm);
-  v.push_back(ac.rudders().empty() ? 0.0 : ac.rudders()[0].angle_rad * kDeg);
+  v.push_back(ac.rudders().empty() ? 0.0 : ocean::rad_to_deg(ac.rudders()[0].angle_rad));
   v.push_back(thrust);
   v.push_back(s.eta_at_cg_m);
 }

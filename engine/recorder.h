@@ -13,15 +13,13 @@
 
 #include "core/atomic_file.h"
 #include "engine/world.h"
+#include "ocean/angles.h"
 
 namespace seaway::engine {
 
-/// Roll (> 0 starboard down), pitch (> 0 bow down) [rad] and compass heading in [0, 2π)
-/// from R_WB = Rz(yaw) Ry(pitch) Rx(roll), compass heading = π/2 − yaw.
-struct Attitude {
-  double roll_rad = 0.0, pitch_rad = 0.0, heading_rad = 0.0;
-};
-Attitude attitude_of(const Eigen::Matrix3d& R_WB);
+/// Roll, pitch and compass heading of R_WB: the one conversion, ocean/angles.h.
+using ocean::Attitude;
+using ocean::attitude_of;
 
 /// The CSV header for the world's vessels (names prefix the columns: "<vessel>.x_m").
 std::string recording_header(const World& world);

@@ -14,27 +14,24 @@
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "engine/energy.h"
+#include "engine/helm.h"
 #include "engine/linear_metrics.h"
 #include "engine/manoeuvres.h"
 #include "engine/recorder.h"
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
 #include "hydro/database_loader.h"
+#include "ocean/angles.h"
 
 namespace seaway::engine {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDeg = 180.0 / M_PI;
 
 // per-vessel run state
 struct Drive {
-  Schedule schedule;
-  std::optional<ZigZagPilot> pilot;
-  Controls controls;
   std::vector<TrackSample> track;
-  double heading = 0.0;  // unwrapped compass heading
   double max_roll = 0.0, max_pitch = 0.0;
   double z_sum = 0.0, z_sq = 0.0;
   long long n = 0;
@@ -133,8 +130,7 @@ buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g) {
   const auto eq = buoyancy::solve_equilibrium(h.mesh_H, h.mass_kg, h.cg_H, rho, g, eo, a0);
   const Eigen::Isometry3d T = buoyancy::attitude_pose(eq.hydrostatics.attitude);
   // compass heading ψ (clockwise from north) → yaw about z up from east: π/2 − ψ
-  const Eigen::Matrix3d Rz =
-      Eigen::AngleAxisd(0.5 * M_PI - v.heading_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Rz = ocean::heading_rotation(v.heading_rad);
   buoyancy::Pose p;
   p.R_WB = Rz * T.linear();
   const Eigen::Vector3d g_W = T * h.cg_H;  // G with the hull heading east at the origin
@@ -164,6 +160,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   const long long every = std::max(1LL, std::llround(s.outputs.interval_s / s.time_step_s));
 
   std::vector<Drive> drives(s.vessels.size());
+  std::vector<Helm> helms;  // the helm stage (engine/helm.h)
+  helms.reserve(s.vessels.size());
   for (std::size_t i = 0; i < s.vessels.size(); ++i) {
     const VesselSpec& v = s.vessels[i];
     const buoyancy::Pose p = initial_pose(v, rho, g);
@@ -175,7 +173,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
       // calm-water resistance at that speed (engine/restraint.h)
       Carriage car;
       car.p0_W = p.p_WB;
-      car.yaw_rad = 0.5 * M_PI - v.heading_rad;
+      car.yaw_rad = ocean::compass_to_yaw(v.heading_rad);
       car.speed_m_s = v.speed_m_s;
       car.tow_force_N = calm_water_tow_force(*v.hull, p, v.speed_m_s, field->options());
       world.set_external_wrench(
@@ -183,19 +181,14 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
                   soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio), car));
     }
     Drive& d = drives[i];
-    d.schedule = Schedule(v.schedule);
-    d.controls = v.controls;
-    if (v.manoeuvre.type == ManoeuvreType::kZigZag)
-      d.pilot.emplace(v.manoeuvre.start_s, v.manoeuvre.rudder_rad, v.manoeuvre.switch_rad,
-                      v.manoeuvre.to_starboard);
-    d.heading = attitude_of(p.R_WB).heading_rad;
+    helms.emplace_back(v.controls, v.schedule, v.manoeuvre, ocean::compass_heading_of(p.R_WB));
     d.track.reserve(static_cast<std::size_t>(n_steps + 1));
     d.t.reserve(static_cast<std::size_t>(n_steps));
     d.roll.reserve(static_cast<std::size_t>(n_steps));
     d.heave.reserve(static_cast<std::size_t>(n_steps));
     d.pitch.reserve(static_cast<std::size_t>(n_steps));
     d.z_eq = p.p_WB.z() - v.heave_m;
-    d.track.push_back({0.0, p.p_WB.x(), p.p_WB.y(), d.heading, v.speed_m_s});
+    d.track.push_back({0.0, p.p_WB.x(), p.p_WB.y(), helms[i].heading(), v.speed_m_s});
     if (field->components().empty()) {
       // reference: the loaded hull's free-floating equilibrium (none: it sinks → NaN)
       VesselSpec eq = v;
@@ -209,8 +202,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
         d.energy.reset();
       }
     }
-    d.schedule.advance(0.0, d.controls);
-    world.set_controls_settled(static_cast<int>(i), d.controls);  // already under way
+    world.set_controls_settled(static_cast<int>(i), helms[i].settle(0.0));  // already under way
   }
 
   std::optional<Recorder> rec;
@@ -262,32 +254,24 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     bool go = !opts.on_step || opts.on_step(world);
     for (long long k = 0; go && k < n_steps; ++k) {
       const double t = world.time();
-      // schedule and pilot → controls
       for (std::size_t i = 0; i < drives.size(); ++i) {
         Drive& d = drives[i];
-        bool changed = d.schedule.advance(t, d.controls);
-        if (d.pilot) {
-          const double r = d.pilot->rudder(t, d.heading);
-          if (!std::isnan(r) && r != d.controls.rudder_rad) {
-            d.controls.rudder_rad = r;
-            changed = true;
-          }
-        }
         if (std::isnan(d.approach_u) && s.vessels[i].manoeuvre.type != ManoeuvreType::kNone &&
             t >= s.vessels[i].manoeuvre.start_s - 1e-9)
           d.approach_u = d.track.back().u_m_s;
-        if (changed) world.set_controls(static_cast<int>(i), d.controls);
       }
+      helm_command(world, helms);  // schedule and pilot → controls
       world.step();
       res.profile += world.profile();
+      helm_observe(world, helms);
       // track and statistics
       for (std::size_t i = 0; i < drives.size(); ++i) {
         Drive& d = drives[i];
         const VesselState st = world.state(static_cast<int>(i));
         const Attitude a = attitude_of(st.pose.R_WB);
-        d.heading = unwrap_heading(d.heading, a.heading_rad);
         const double u = (st.pose.R_WB.transpose() * st.twist.v_WB).x();
-        d.track.push_back({world.time(), st.pose.p_WB.x(), st.pose.p_WB.y(), d.heading, u});
+        d.track.push_back(
+            {world.time(), st.pose.p_WB.x(), st.pose.p_WB.y(), helms[i].heading(), u});
         d.max_roll = std::max(d.max_roll, std::abs(a.roll_rad));
         d.t.push_back(world.time());
         d.roll.push_back(a.roll_rad);
@@ -342,9 +326,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     auto add = [&](const char* n, double x) { vr.metrics.push_back({n, x}); };
     add("final_speed_m_s", u);
     add("froude_number", u / std::sqrt(g * L));  // Fn = U/√(g L)
-    add("final_heading_deg", attitude_of(st.pose.R_WB).heading_rad * kDeg);
-    add("max_abs_roll_deg", d.max_roll * kDeg);
-    add("max_abs_pitch_deg", d.max_pitch * kDeg);
+    add("final_heading_deg", ocean::rad_to_deg(attitude_of(st.pose.R_WB).heading_rad));
+    add("max_abs_roll_deg", ocean::rad_to_deg(d.max_roll));
+    add("max_abs_pitch_deg", ocean::rad_to_deg(d.max_pitch));
     add("final_x_m", st.pose.p_WB.x());
     add("final_y_m", st.pose.p_WB.y());
     add("rms_heave_m", d.n ? std::sqrt(std::max(0.0, d.z_sq / d.n - mean_z * mean_z)) : 0.0);

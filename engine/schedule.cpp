@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ocean/constants.h"
+
 namespace seaway::engine {
 
 void ControlCommand::apply(Controls& c) const {
@@ -11,8 +13,8 @@ void ControlCommand::apply(Controls& c) const {
   if (rudder_rad) c.rudder_rad = *rudder_rad;
 }
 
-double rudder_port_rad(double port_deg) { return port_deg * (M_PI / 180.0); }
-double rudder_starboard_rad(double starboard_deg) { return -starboard_deg * (M_PI / 180.0); }
+double rudder_port_rad(double port_deg) { return ocean::deg_to_rad(port_deg); }
+double rudder_starboard_rad(double starboard_deg) { return ocean::deg_to_rad(-starboard_deg); }
 
 Schedule::Schedule(std::vector<ControlCommand> commands) : commands_(std::move(commands)) {
   std::stable_sort(commands_.begin(), commands_.end(),

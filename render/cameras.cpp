@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "ocean/angles.h"
 
 namespace seaway::render {
 
@@ -29,13 +30,8 @@ const char* camera_mode_name(CameraMode m) {
   return "?";
 }
 
-double heading_of(const Eigen::Matrix3d& R_WB) {
-  const Eigen::Vector3d f = R_WB.col(0);
-  return std::atan2(f.x(), f.y());
-}
-
 Camera camera_for(const CameraRig& rig, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_WB) {
-  const double hdg = heading_of(R_WB);
+  const double hdg = ocean::compass_heading_of(R_WB);
   switch (rig.mode) {
     case CameraMode::kBridge: {
       Camera c;
@@ -59,12 +55,11 @@ Camera camera_for(const CameraRig& rig, const Eigen::Matrix3d& R_WB, const Eigen
       return c;
     }
     case CameraMode::kChase: {
-      const Eigen::Vector3d back(-std::sin(hdg), -std::cos(hdg), 0.0);
-      const Eigen::Vector3d eye = Eigen::Vector3d(p_WB.x(), p_WB.y(), 0.0) +
-                                  rig.chase_distance_m * back +
-                                  Eigen::Vector3d(0, 0, rig.chase_height_m);
-      return Camera::look_at(eye, Eigen::Vector3d(p_WB.x(), p_WB.y(), 0.3 * rig.chase_height_m),
-                             rig.vfov_rad);
+      const Eigen::Vector3d ahead(std::sin(hdg), std::cos(hdg), 0.0);
+      const Eigen::Vector3d g(p_WB.x(), p_WB.y(), 0.0);
+      const Eigen::Vector3d eye =
+          g - rig.chase_distance_m * ahead + Eigen::Vector3d(0, 0, rig.chase_height_m);
+      return Camera::look_at(eye, g + rig.chase_look_ahead_m * ahead, rig.vfov_rad);
     }
     case CameraMode::kOrbit: {
       const Eigen::Vector3d dir(std::sin(rig.orbit_yaw_rad) * std::cos(rig.orbit_pitch_rad),

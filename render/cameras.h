@@ -3,7 +3,8 @@
 //   bridge    – at the height of eye on the ship, moving (rolling, pitching) with it
 //   periscope – eye 0.5–2 m above the mean surface, narrow field of view, reticle: the seed's
 //               motivating case, waves hiding and revealing a contact
-//   chase     – behind and above the ship, looking at it, horizon level
+//   chase     – behind and well above the ship, looking down at it over its superstructure,
+//               following its heading (not its roll and pitch)
 //   orbit     – free orbit about a target (yaw, pitch, distance; mouse-driven)
 #include <Eigen/Core>
 #include <string>
@@ -23,10 +24,16 @@ struct CameraRig {
   Eigen::Vector3d bridge_eye_B = Eigen::Vector3d(10, 0, 15);  ///< eye in the body frame [m]
   double periscope_height_m = 1.5;                            ///< eye above the mean surface [m]
   double periscope_vfov_rad = 0.14;
-  double chase_distance_m = 120.0;  ///< behind the ship [m]
-  double chase_height_m = 35.0;     ///< above the mean surface [m]
-  double orbit_yaw_rad = 0.6;       ///< compass bearing from the target to the eye [rad]
-  double orbit_pitch_rad = 0.35;    ///< elevation of the eye [rad]
+  /// chase: the eye this far behind G along the heading [m] and this high above the mean
+  /// surface [m], looking at a point chase_look_ahead_m ahead of G at the mean surface: high
+  /// enough that the deck forward is seen over the superstructure, the horizon a quarter of
+  /// the frame from the top (ship120: 1.67 L astern, 0.67 L up, 11° down; apps/vessel_art.h
+  /// scales it to other hulls)
+  double chase_distance_m = 200.0;
+  double chase_height_m = 80.0;
+  double chase_look_ahead_m = 200.0;
+  double orbit_yaw_rad = 0.6;     ///< compass bearing from the target to the eye [rad]
+  double orbit_pitch_rad = 0.35;  ///< elevation of the eye [rad]
   double orbit_distance_m = 150.0;
   double vfov_rad = 0.75;
   double look_pitch_rad = -0.02;  ///< bridge/periscope: pitch of the line of sight [rad]
@@ -35,8 +42,5 @@ struct CameraRig {
 
 /// Camera for a vessel at pose (R_WB, p_WB).
 Camera camera_for(const CameraRig& rig, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_WB);
-
-/// Compass heading [rad] of the body x axis.
-double heading_of(const Eigen::Matrix3d& R_WB);
 
 }  // namespace seaway::render

@@ -14,6 +14,65 @@ namespace seaway::render {
 namespace {
 std::string g_glfw_error;
 void on_glfw_error(int, const char* msg) { g_glfw_error = msg; }
+
+Key key_of(int glfw_key) {
+  switch (glfw_key) {
+    case GLFW_KEY_UP:
+      return Key::kUp;
+    case GLFW_KEY_DOWN:
+      return Key::kDown;
+    case GLFW_KEY_LEFT:
+      return Key::kLeft;
+    case GLFW_KEY_RIGHT:
+      return Key::kRight;
+    case GLFW_KEY_PAGE_UP:
+      return Key::kPageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return Key::kPageDown;
+    case GLFW_KEY_A:
+      return Key::kA;
+    case GLFW_KEY_C:
+      return Key::kC;
+    case GLFW_KEY_D:
+      return Key::kD;
+    case GLFW_KEY_G:
+      return Key::kG;
+    case GLFW_KEY_N:
+      return Key::kN;
+    case GLFW_KEY_P:
+      return Key::kP;
+    case GLFW_KEY_Q:
+      return Key::kQ;
+    case GLFW_KEY_R:
+      return Key::kR;
+    case GLFW_KEY_S:
+      return Key::kS;
+    case GLFW_KEY_W:
+      return Key::kW;
+    case GLFW_KEY_X:
+      return Key::kX;
+    case GLFW_KEY_TAB:
+      return Key::kTab;
+    case GLFW_KEY_SPACE:
+      return Key::kSpace;
+    case GLFW_KEY_EQUAL:
+      return Key::kEqual;
+    case GLFW_KEY_MINUS:
+      return Key::kMinus;
+    case GLFW_KEY_KP_ADD:
+      return Key::kKeypadAdd;
+    case GLFW_KEY_KP_SUBTRACT:
+      return Key::kKeypadSubtract;
+    case GLFW_KEY_F1:
+      return Key::kF1;
+    case GLFW_KEY_F12:
+      return Key::kF12;
+    case GLFW_KEY_ESCAPE:
+      return Key::kEscape;
+    default:
+      return Key::kUnknown;
+  }
+}
 }  // namespace
 
 GlfwContext::GlfwContext(int width, int height, const std::string& title, bool visible) {
@@ -39,6 +98,9 @@ GlfwContext::GlfwContext(int width, int height, const std::string& title, bool v
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, key_callback);
+  glfwSetScrollCallback(window_, scroll_callback);
   load_gl([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); },
           "GLFW");
 }
@@ -65,6 +127,38 @@ int GlfwContext::height() const {
 void GlfwContext::swap() { glfwSwapBuffers(window_); }
 
 bool GlfwContext::should_close() const { return glfwWindowShouldClose(window_); }
+
+void GlfwContext::key_callback(GLFWwindow* w, int key, int, int action, int mods) {
+  auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(w));
+  if (!self || !self->on_key_ || action == GLFW_RELEASE) return;
+  KeyEvent e;
+  e.key = key_of(key);
+  e.repeat = action == GLFW_REPEAT;
+  e.shift = (mods & GLFW_MOD_SHIFT) != 0;
+  if (e.key != Key::kUnknown) self->on_key_(e);
+}
+
+void GlfwContext::scroll_callback(GLFWwindow* w, double, double dy) {
+  auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(w));
+  if (self && self->on_scroll_) self->on_scroll_(dy);
+}
+
+void GlfwContext::set_key_handler(std::function<void(const KeyEvent&)> on_key) {
+  on_key_ = std::move(on_key);
+}
+
+void GlfwContext::set_scroll_handler(std::function<void(double)> on_scroll) {
+  on_scroll_ = std::move(on_scroll);
+}
+
+void GlfwContext::poll_events() { glfwPollEvents(); }
+
+PointerState GlfwContext::pointer() const {
+  PointerState p;
+  glfwGetCursorPos(window_, &p.x, &p.y);
+  p.left_down = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  return p;
+}
 
 std::string GlfwContext::description() const {
   return std::string("GLFW: ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + " / " +

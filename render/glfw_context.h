@@ -1,10 +1,13 @@
 #pragma once
 // GLFW window backend: a window with a GL 3.3 core context, loaded through glad with
-// glfwGetProcAddress. Input is polled by the app through the GLFWwindow handle.
+// glfwGetProcAddress. Input reaches the app as render/input.h events (key presses and scroll,
+// delivered during poll_events()) and the polled pointer; GLFW types stay in this module.
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "render/context.h"
+#include "render/input.h"
 
 struct GLFWwindow;
 
@@ -24,8 +27,21 @@ class GlfwContext final : public GlContext {
   GLFWwindow* window() const { return window_; }
   bool should_close() const;
 
+  /// Handlers for presses (and auto-repeats) of the keys render::Key names, and for the
+  /// scroll wheel (dy > 0 away from the user). Install them before the ImGui layer, which
+  /// chains its own callbacks to them.
+  void set_key_handler(std::function<void(const KeyEvent&)> on_key);
+  void set_scroll_handler(std::function<void(double dy)> on_scroll);
+  /// Processes pending window events (the handlers run here).
+  void poll_events();
+  PointerState pointer() const;
+
  private:
+  static void key_callback(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void scroll_callback(GLFWwindow* w, double dx, double dy);
   GLFWwindow* window_ = nullptr;
+  std::function<void(const KeyEvent&)> on_key_;
+  std::function<void(double)> on_scroll_;
 };
 
 }  // namespace seaway::render

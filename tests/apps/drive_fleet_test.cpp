@@ -12,11 +12,10 @@
 #include "apps/drive_sim.h"
 #include "core/error.h"
 #include "engine/runner.h"
+#include "ocean/angles.h"
 
 namespace seaway::apps {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 engine::Scenario scenario(const std::string& text) {
   return engine::read_scenario(nlohmann::json::parse(text), "t.json", buoyancy::asset_dir());
@@ -55,7 +54,7 @@ TEST(DriveFleet, TheHelmMovesOnlyTheSelectedVessel) {
   EXPECT_GT(b.heading_deg, 92.0);
   EXPECT_LT(a.speed_m_s, 0.1);
   EXPECT_EQ(a.shaft_rpm_cmd, 0.0);
-  EXPECT_NEAR(sim.controls(0).rudder_rad, -10 * kDeg, 1e-12);  // a's scheduled order
+  EXPECT_NEAR(sim.controls(0).rudder_rad, ocean::deg_to_rad(-10), 1e-12);  // a's scheduled order
   EXPECT_EQ(sim.controls(0).shaft_rpm, 0.0);
   // cycling wraps; reset restores the start and selects the first vessel
   sim.select_next();
@@ -98,7 +97,7 @@ TEST(DriveFleet, ASpawnedVesselFloatsAtItsEquilibriumClearOfTheOthers) {
   spec.hull = std::make_shared<buoyancy::Hull>(buoyancy::load_hull("box_barge"));
   const buoyancy::Pose eq = engine::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
   EXPECT_NEAR(sim.vessel_state(k).pose.p_WB.z(), eq.p_WB.z(), 1e-9);
-  EXPECT_NEAR(render::heading_of(sim.vessel_state(k).pose.R_WB), 0.0, 1e-9);
+  EXPECT_NEAR(ocean::wrap_pi(ocean::compass_heading_of(sim.vessel_state(k).pose.R_WB)), 0.0, 1e-9);
   // 20 s later (calm water): still floating there, level, at rest
   sim.step(int(20.0 / sim.substep()));
   for (std::size_t i : {k, m}) {

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "render/image.h"
+#include "tests/support/child.h"
 #include "tests/support/csv.h"
 #include "tests/support/run.h"
 #include "tests/support/scratch.h"
@@ -57,16 +58,99 @@ TEST(DriveCli, WithoutADisplayFailsWithOneLine) {
 }
 
 TEST(DriveCli, BadArgumentsAreOneLineUsageErrors) {
-  for (const char* args : {"drive no_such_scenario_b7", "drive a b", "drive --size 10x10",
-                           "drive --size wide", "drive --time-scale 16", "drive --time-scale 0.1",
-                           "drive --camera drone", "drive --duration -3", "drive --msaa 3",
-                           "drive --ocean-rays 5", "drive --telemetry /no/such/dir/t.csv"}) {
+  for (const char* args :
+       {"drive no_such_scenario_b7", "drive a b", "drive --size 10x10", "drive --size wide",
+        "drive --time-scale 16", "drive --time-scale 0.1", "drive --camera drone",
+        "drive --duration -3", "drive --msaa 3", "drive --ocean-rays 5",
+        "drive --telemetry /no/such/dir/t.csv", "drive --telemetry /sys/seaway_drive_t.csv"}) {
     const auto r = run_seaway(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("seaway: error: drive: ", 0), 0u) << args << ": " << r.err;
   }
 }
+
+TEST(DriveCli, AnUnwritableTelemetryPathFailsBeforeTheWindow) {
+  // without a display the window would fail with "no display": the telemetry check comes first
+  const std::string saved = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
+  ::unsetenv("DISPLAY");
+  const fs::path d = temp_dir("tel_dir");
+  const auto r = run_seaway("drive --telemetry " + d.string());             // a directory
+  const auto r2 = run_seaway("drive --telemetry /sys/seaway_drive_t.csv");  // read-only
+  if (!saved.empty()) ::setenv("DISPLAY", saved.c_str(), 1);
+  for (const auto* x : {&r, &r2}) {
+    EXPECT_EQ(x->code, 1) << x->err;
+    EXPECT_EQ(count_lines(x->err), 1) << x->err;
+    EXPECT_NE(x->err.find("drive: --telemetry: cannot write '"), std::string::npos) << x->err;
+    EXPECT_EQ(x->err.find("no display"), std::string::npos) << x->err;
+  }
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  fs::remove_all(d);
+}
+
+// Ctrl-C (SIGINT) or SIGTERM in the middle of a session: the telemetry was on disk while the
+// session ran (streamed, not written at exit), every row is whole, the file is finished with
+// the rows up to the signal, and the exit code is 128 + the signal.
+void interrupt_drive(int sig, int code) {
+  testing::Xvfb x("800x600x24");
+  ASSERT_TRUE(x.ok()) << "could not start Xvfb (installed by scripts/install-deps.sh)";
+  const fs::path d = temp_dir("signal_" + std::to_string(sig));
+  {
+    std::ofstream f(d / "sea.json");
+    f << R"({"type": "jonswap", "hs_m": 2.0, "tp_s": 8.0, "gamma": 3.3, "direction_deg": 45,
+             "spreading_s": 10, "components": 16, "seed": 1})";
+  }
+  const fs::path csv = d / "t.csv";
+  const std::string saved = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
+  ::setenv("DISPLAY", x.display().c_str(), 1);
+  const pid_t pid = testing::spawn_seaway(
+      {"drive", "--sea-file", (d / "sea.json").string(), "--size", "320x240", "--msaa", "0",
+       "--ocean-rays", "64", "--telemetry", csv.string(), "--duration", "300"},
+      (d / "out.txt").string(), (d / "err.txt").string());
+  if (saved.empty())
+    ::unsetenv("DISPLAY");
+  else
+    ::setenv("DISPLAY", saved.c_str(), 1);
+  ASSERT_GT(pid, 0);
+  // rows appear on disk while the session runs: at least 20 (2 s simulated)
+  auto data_rows = [&]() {
+    if (!fs::exists(csv)) return 0;
+    return count_lines(testing::slurp(csv.string())) - 1;
+  };
+  const bool streamed = testing::wait_until([&]() { return data_rows() >= 20; }, 120.0);
+  const int before = data_rows();
+  ::kill(pid, sig);
+  const int rc = testing::wait_child(pid);
+  const std::string err = testing::slurp((d / "err.txt").string());
+  ASSERT_TRUE(streamed) << "no telemetry rows on disk during the session: " << err;
+  EXPECT_EQ(rc, code) << err;
+  EXPECT_NE(err.find("interrupted"), std::string::npos) << err;
+  const std::string text = testing::slurp(csv.string());
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "the last row is cut";
+  const testing::CsvTable t = testing::read_csv(csv.string());
+  EXPECT_GE(int(t.rows.size()), before);
+  std::size_t cols = 0;
+  for (char c : text.substr(0, text.find('\n'))) cols += c == ',';
+  std::size_t start = 0;
+  int n = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    std::size_t commas = 0;
+    for (std::size_t i = start; i < end; ++i) commas += text[i] == ',';
+    EXPECT_EQ(commas, cols) << "row " << n << " is not whole";
+    start = end + 1;
+    ++n;
+  }
+  // the time column rises by 0.1 s a row
+  const std::size_t c_t = t.col("t_s");
+  for (std::size_t i = 1; i < t.rows.size(); ++i)
+    EXPECT_NEAR(t.rows[i][c_t] - t.rows[i - 1][c_t], 0.1, 1e-6) << i;
+  fs::remove_all(d);
+}
+
+TEST(DriveCli, SigintFinishesTheTelemetryAndExits130) { interrupt_drive(SIGINT, 130); }
+TEST(DriveCli, SigtermFinishesTheTelemetryAndExits143) { interrupt_drive(SIGTERM, 143); }
 
 TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
   testing::Xvfb x("1024x768x24");

@@ -16,6 +16,7 @@
 #include "buoyancy/mesh_io.h"
 #include "core/error.h"
 #include "engine/runner.h"
+#include "ocean/angles.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "tests/render/render_fixture.h"
@@ -125,7 +126,7 @@ TEST_F(SnapshotSceneTest, TheDefaultShipIsUnderWayFromItsFloatingPose) {
   // t = 0: at its calm-water equilibrium (keel 6 m down), heading 030
   const HullPose p0 = scene_->vessel_pose(0, 0.0);
   EXPECT_NEAR(p0.p_WH.z(), -scene_->draft_m(), 1e-6);
-  EXPECT_NEAR(render::heading_of(p0.R_WH), 30.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(ocean::compass_heading_of(p0.R_WH), ocean::deg_to_rad(30.0), 1e-9);
   // t = 30 s: under way at about 6.4 m/s (100 rpm), about 190 m on
   const CapturedVessel& c = scene_->vessel(0, kT);
   const double u = c.v_WB.dot(c.R_WB.col(0));
@@ -244,8 +245,7 @@ TEST(SnapshotScenario, PosesAtTAreTheRecordedOnesAndTheSecondVesselIsDrawnThere)
     EXPECT_NEAR(c.p_WB.x(), rec.rows[row][rec.col(n + ".x_m")], 1e-9) << n;
     EXPECT_NEAR(c.p_WB.y(), rec.rows[row][rec.col(n + ".y_m")], 1e-9) << n;
     EXPECT_NEAR(c.p_WB.z(), rec.rows[row][rec.col(n + ".z_m")], 1e-9) << n;
-    double hdg = render::heading_of(c.R_WB) * 180.0 / M_PI;
-    hdg = std::fmod(hdg + 360.0, 360.0);
+    const double hdg = ocean::rad_to_deg(ocean::compass_heading_of(c.R_WB));
     EXPECT_NEAR(hdg, rec.rows[row][rec.col(n + ".heading_deg")], 1e-7) << n;
   }
   // the ship has begun to turn to starboard since the rudder order (heading 000 at t = 0)

@@ -9,10 +9,10 @@
 
 #include <cmath>
 
+#include "ocean/angles.h"
+
 namespace seaway::engine {
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 // heading north at the origin for t < t0, then a starboard circle of radius R at speed U
 std::vector<TrackSample> circle(double R, double U, double t0, double dt, double t_end) {
@@ -51,7 +51,7 @@ TEST(Manoeuvres, TurningCircleIsIndependentOfTheOriginalCourse) {
   // the same circle rotated to start heading 135° (south-east) and turning to port
   const double R = 250, U = 6;
   auto tr = circle(R, U, 0, 0.05, 1.1 * M_PI * R / U);
-  const double psi0 = 135 * kDeg;
+  const double psi0 = ocean::deg_to_rad(135);
   for (auto& s : tr) {
     // mirror (port turn) then rotate the compass frame by psi0
     const double x = -s.x_m, y = s.y_m;
@@ -73,17 +73,17 @@ TEST(Manoeuvres, ZigZagOvershootsOfASinusoidalHeading) {
     s.t_s = t;
     s.u_m_s = 5;
     s.y_m = 5 * t;
-    s.heading_rad = 0.3 + (t < 10 ? 0 : 15 * kDeg * std::sin(w * (t - 10)));
+    s.heading_rad = 0.3 + (t < 10 ? 0 : ocean::deg_to_rad(15) * std::sin(w * (t - 10)));
     tr.push_back(s);
   }
-  const ZigZag z = zigzag(tr, 10, 10 * kDeg, true);
+  const ZigZag z = zigzag(tr, 10, ocean::deg_to_rad(10), true);
   EXPECT_NEAR(z.first_overshoot_deg, 5, 1e-3);
   EXPECT_NEAR(z.second_overshoot_deg, 5, 1e-3);
   EXPECT_GE(z.reversals, 3);
   // 10° reached at sin = 2/3: t = asin(2/3)/ω, track 5 m/s × that
   EXPECT_NEAR(z.initial_turning_m, 5 * std::asin(2.0 / 3.0) / w, 0.5);
   // first rudder to port: the same heading reads as never reaching −10° first
-  const ZigZag zp = zigzag(tr, 10, 10 * kDeg, false);
+  const ZigZag zp = zigzag(tr, 10, ocean::deg_to_rad(10), false);
   EXPECT_NEAR(zp.first_overshoot_deg, 5, 1e-3);  // mirrored: the port leg comes second
   EXPECT_TRUE(std::isnan(zp.second_overshoot_deg) || zp.second_overshoot_deg >= 0);
 }
@@ -110,7 +110,7 @@ TEST(Manoeuvres, ZigZagPilotOnANomotoShip) {
   // first-order Nomoto model T r' + r = K δ (Nomoto 1957), δ > 0 to port turns to port, i.e.
   // decreases the compass heading: r_compass = −r
   const double K = 0.1, T = 10, dt = 0.05;
-  ZigZagPilot pilot(5, 10 * kDeg, 10 * kDeg, true);
+  ZigZagPilot pilot(5, ocean::deg_to_rad(10), ocean::deg_to_rad(10), true);
   double psi = 0, r = 0;
   std::vector<TrackSample> tr;
   for (double t = 0; t < 400; t += dt) {
@@ -121,7 +121,7 @@ TEST(Manoeuvres, ZigZagPilotOnANomotoShip) {
     tr.push_back({t, 0, 0, psi, 5});
   }
   EXPECT_GE(pilot.reversals(), 4);
-  const ZigZag z = zigzag(tr, 5, 10 * kDeg, true);
+  const ZigZag z = zigzag(tr, 5, ocean::deg_to_rad(10), true);
   EXPECT_GT(z.first_overshoot_deg, 0);
   EXPECT_GT(z.second_overshoot_deg, 0);
   EXPECT_LT(z.first_overshoot_deg, 30);

@@ -17,10 +17,6 @@ Eigen::Matrix3d ship_heading(double hdg) {
   return Eigen::AngleAxisd(M_PI / 2 - hdg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-TEST(Cameras, HeadingOfBody) {
-  for (double h : {0.0, 0.5, 2.0, -1.0}) EXPECT_NEAR(heading_of(ship_heading(h)), h, 1e-12);
-}
-
 TEST(Cameras, BridgeMovesAndRollsWithTheShip) {
   CameraRig rig;
   rig.mode = CameraMode::kBridge;

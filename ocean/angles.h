@@ -1,0 +1,75 @@
+#pragma once
+// The one place for angle conventions (docs/engine.md, "Frames and angles"):
+//   world W: x east, y north, z up; body B: x forward, y to port, z up.
+//   compass heading ψ: direction of body x, clockwise from north, in [0, 2π);
+//   yaw ϑ: the same direction counter-clockwise from east (about z up): ϑ = π/2 − ψ.
+//   R_WB = Rz(ϑ) Ry(pitch') Rx(roll) with roll > 0 starboard down and pitch > 0 bow down
+//   (pitch' = pitch: a positive rotation about body y, which points to port, lowers the bow).
+// Ranges returned: roll (−π, π], pitch [−π/2, π/2], heading [0, 2π).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "ocean/constants.h"
+
+namespace seaway::ocean {
+
+/// An angle wrapped to [0, 2π) [rad].
+inline double wrap_two_pi(double a) {
+  double w = std::fmod(a, kTwoPi);
+  if (w < 0.0) w += kTwoPi;
+  return w >= kTwoPi ? 0.0 : w + 0.0;  // −tiny + 2π can round up to 2π; + 0.0: no −0
+}
+
+/// An angle wrapped to (−π, π] [rad].
+inline double wrap_pi(double a) {
+  double w = wrap_two_pi(a);
+  return w > kPi ? w - kTwoPi : w;
+}
+
+/// Compass heading ψ (clockwise from north) → yaw about z up from east: ϑ = π/2 − ψ [rad],
+/// not wrapped.
+inline constexpr double compass_to_yaw(double heading_rad) { return 0.5 * kPi - heading_rad; }
+
+/// Yaw about z up from east → compass heading ψ = π/2 − ϑ in [0, 2π) [rad].
+inline double yaw_to_compass(double yaw_rad) { return wrap_two_pi(0.5 * kPi - yaw_rad); }
+
+/// The rotation taking body x to compass heading ψ (level): Rz(π/2 − ψ).
+inline Eigen::Matrix3d heading_rotation(double heading_rad) {
+  return Eigen::AngleAxisd(compass_to_yaw(heading_rad), Eigen::Vector3d::UnitZ())
+      .toRotationMatrix();
+}
+
+/// Compass heading of body x in [0, 2π): atan2(east, north) of R_WB's first column. Exact for
+/// any attitude whose body x is not vertical (then 0).
+inline double compass_heading_of(const Eigen::Matrix3d& R_WB) {
+  return wrap_two_pi(std::atan2(R_WB(0, 0), R_WB(1, 0)));
+}
+
+/// Roll, pitch and compass heading of a body (ranges in the header comment).
+struct Attitude {
+  double roll_rad = 0.0;     ///< about body x, starboard down > 0, (−π, π]
+  double pitch_rad = 0.0;    ///< about body y, bow down > 0, [−π/2, π/2]
+  double heading_rad = 0.0;  ///< compass heading of body x, [0, 2π)
+};
+
+/// Attitude of R_WB = Rz(π/2 − ψ) Ry(pitch) Rx(roll): roll = atan2(R₃₂, R₃₃),
+/// pitch = asin(−R₃₁) (clamped against rounding), ψ from the first column.
+inline Attitude attitude_of(const Eigen::Matrix3d& R_WB) {
+  Attitude a;
+  a.roll_rad = std::atan2(R_WB(2, 1), R_WB(2, 2));
+  a.pitch_rad = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
+  a.heading_rad = compass_heading_of(R_WB);
+  return a;
+}
+
+/// The rotation of an attitude: Rz(π/2 − ψ) Ry(pitch) Rx(roll) (inverse of attitude_of).
+inline Eigen::Matrix3d rotation_of(const Attitude& a) {
+  return (Eigen::AngleAxisd(compass_to_yaw(a.heading_rad), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(a.pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a.roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+}  // namespace seaway::ocean
