@@ -13,6 +13,7 @@
 #include "engine/linear_metrics.h"
 #include "engine/metrics.h"
 #include "engine/recorder.h"
+#include "ocean/constants.h"
 
 namespace seaway::config {
 
@@ -21,7 +22,7 @@ using namespace engine;
 namespace {
 
 using config::ObjectReader;
-constexpr double kDeg = M_PI / 180.0;
+using ocean::deg_to_rad;
 
 std::string index_path(const std::string& base, std::size_t i) {
   return base + "[" + std::to_string(i) + "]";
@@ -71,14 +72,15 @@ Manoeuvre read_manoeuvre(const nlohmann::json& j, const std::string& file, const
   if (m.start_s < 0.0) r.fail("start_s", "must be >= 0");
   if (type == "turning_circle") {
     m.type = ManoeuvreType::kTurningCircle;
-    m.rudder_rad = r.number("rudder_deg", 35.0) * kDeg;
+    m.rudder_rad = deg_to_rad(r.number("rudder_deg", 35.0));
     m.to_starboard = read_side(r, "side", true);
   } else if (type == "zigzag") {
     m.type = ManoeuvreType::kZigZag;
-    m.rudder_rad = r.number("rudder_deg", 10.0) * kDeg;
-    m.switch_rad = r.number("switch_deg", m.rudder_rad / kDeg) * kDeg;
+    const double rudder_deg = r.number("rudder_deg", 10.0);
+    m.rudder_rad = deg_to_rad(rudder_deg);
+    m.switch_rad = deg_to_rad(r.number("switch_deg", rudder_deg));
     m.to_starboard = read_side(r, "first_side", true);
-    if (!(m.switch_rad > 0.0 && m.switch_rad < 90 * kDeg))
+    if (!(m.switch_rad > 0.0 && m.switch_rad < deg_to_rad(90)))
       r.fail("switch_deg", "must lie in (0, 90)");
   } else if (type == "stopping") {
     m.type = ManoeuvreType::kStopping;
@@ -88,7 +90,7 @@ Manoeuvre read_manoeuvre(const nlohmann::json& j, const std::string& file, const
   } else {
     r.fail("type", "unknown manoeuvre '" + type + "' (turning_circle, zigzag, stopping)");
   }
-  if (m.type != ManoeuvreType::kStopping && !(m.rudder_rad > 0.0 && m.rudder_rad <= 90 * kDeg))
+  if (m.type != ManoeuvreType::kStopping && !(m.rudder_rad > 0.0 && m.rudder_rad <= deg_to_rad(90)))
     r.fail("rudder_deg", "must lie in (0, 90]");
   if (m.type != ManoeuvreType::kStopping && hull.rudders.empty())
     r.fail("type", "the hull '" + hull.name + "' has no rudder");
@@ -105,8 +107,7 @@ std::shared_ptr<const buoyancy::Hull> read_hull_ref(const nlohmann::json& j,
     const bool is_path = s.find('/') != std::string::npos ||
                          (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
     try {
-      return std::make_shared<buoyancy::Hull>(
-          load_hull(is_path ? (base_dir / s).string() : s));
+      return std::make_shared<buoyancy::Hull>(load_hull(is_path ? (base_dir / s).string() : s));
     } catch (const Error& e) {
       throw Error(file + ": " + path + ": " + e.what());
     }
@@ -122,8 +123,8 @@ std::shared_ptr<const buoyancy::Hull> read_hull_ref(const nlohmann::json& j,
     const std::string key = r.has("name") ? "name" : "file";
     const std::string s = r.string(key);
     try {
-      hull = std::make_shared<buoyancy::Hull>(
-          load_hull(key == "file" ? (base_dir / s).string() : s));
+      hull =
+          std::make_shared<buoyancy::Hull>(load_hull(key == "file" ? (base_dir / s).string() : s));
     } catch (const Error& e) {
       throw Error(file + ": " + r.path_of(key) + ": " + e.what());
     }
@@ -183,11 +184,11 @@ VesselSpec read_vessel(const nlohmann::json& j, const std::string& file, const s
     v.y_m = p[1].get<double>();
     if (!std::isfinite(v.x_m) || !std::isfinite(v.y_m)) r.fail("position_m", "must be finite");
   }
-  v.heading_rad = r.number("heading_deg", 0.0) * kDeg;
-  v.heel_rad = r.number("heel_deg", 0.0) * kDeg;
-  v.trim_rad = r.number("trim_deg", 0.0) * kDeg;
-  if (std::abs(v.heel_rad) >= 80 * kDeg) r.fail("heel_deg", "must lie within (-80, 80)");
-  if (std::abs(v.trim_rad) >= 45 * kDeg) r.fail("trim_deg", "must lie within (-45, 45)");
+  v.heading_rad = deg_to_rad(r.number("heading_deg", 0.0));
+  v.heel_rad = deg_to_rad(r.number("heel_deg", 0.0));
+  v.trim_rad = deg_to_rad(r.number("trim_deg", 0.0));
+  if (std::abs(v.heel_rad) >= deg_to_rad(80)) r.fail("heel_deg", "must lie within (-80, 80)");
+  if (std::abs(v.trim_rad) >= deg_to_rad(45)) r.fail("trim_deg", "must lie within (-45, 45)");
   v.heave_m = r.number("heave_m", 0.0);
   if (!std::isfinite(v.heave_m) || std::abs(v.heave_m) > 0.5 * v.hull->extent_m().z())
     r.fail("heave_m", "must lie within half the hull's depth of the equilibrium");
