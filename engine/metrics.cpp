@@ -9,6 +9,7 @@
 #include "engine/recorder.h"
 #include "engine/restraint.h"
 #include "engine/runner.h"
+#include "engine/towing_tank.h"
 #include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/constants.h"
@@ -31,14 +32,15 @@ std::vector<std::pair<std::string, double>> linear_metrics(const MetricInput& in
   lo.density_kg_m3 = field.options().density_kg_m3;
   lo.gravity_m_s2 = in.g_m_s2;
   lo.depth_m = field.options().depth_m;
-  const Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
-  lo.extra_stiffness = rs.stiffness;
-  lo.extra_damping = rs.damping;
   // with a hydrodynamic database the same one the time domain uses (A(ω), B(ω), scattered
   // excitation: hydro/linear_model.h); without one hydro::LinearModel is buoyancy's
+  const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
+  Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
+  rs.stiffness(5) += speed_yaw_stiffness(db.get(), v.speed_m_s);  // as the runner's restraint
+  lo.extra_stiffness = rs.stiffness;
+  lo.extra_damping = rs.damping;
   hydro::LinearModelOptions ho;
   ho.panel = lo;
-  const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
   const hydro::LinearModel model(*v.hull, db.get(), v.speed_m_s, ho);
   const std::vector<ResponseLine> lines =
       linear_response_lines(model, field.components(), v.heading_rad, v.x_m, v.y_m);

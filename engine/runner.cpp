@@ -21,6 +21,7 @@
 #include "engine/recorder.h"
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
+#include "engine/towing_tank.h"
 #include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/angles.h"
@@ -128,7 +129,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     const buoyancy::Pose p = initial_pose(v, rho, g);
     buoyancy::Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(v.speed_m_s, 0, 0);
-    const int vi = world.add_vessel(*v.hull, v.name, p, tw, hydro::load_database(*v.hull));
+    const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
+    const int vi = world.add_vessel(*v.hull, v.name, p, tw, db);
     if (v.restraint.enabled) {
       // a carriage at the initial pose and speed along the initial heading, pulling with the
       // calm-water resistance at that speed (engine/restraint.h)
@@ -137,9 +139,11 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
       car.yaw_rad = ocean::compass_to_yaw(v.heading_rad);
       car.speed_m_s = v.speed_m_s;
       car.tow_force_N = calm_water_tow_force(*v.hull, p, v.speed_m_s, field->options());
-      world.set_external_wrench(
-          vi, restraint_wrench(
-                  soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio), car));
+      // with a database at speed the yaw spring also holds the radiation's destabilising yaw
+      // moment (engine/towing_tank.h, speed_yaw_stiffness); the linear metrics add the same
+      Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
+      rs.stiffness(5) += speed_yaw_stiffness(db.get(), v.speed_m_s);
+      world.set_external_wrench(vi, restraint_wrench(rs, car));
     }
     Drive& d = drives[i];
     helms.emplace_back(v.controls, v.schedule, v.manoeuvre, ocean::compass_heading_of(p.R_WB));

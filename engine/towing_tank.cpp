@@ -21,10 +21,8 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
                         o.restraint_damping_ratio);
 }
 
-Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOptions& o, double U,
-                           const hydro::Database* db) {
-  Restraint r = towing_restraint(hull, we, o);
-  if (!db || !(U > 0.0) || db->speeds.empty()) return r;
+double speed_yaw_stiffness(const hydro::Database* db, double U) {
+  if (!db || !(U > 0.0) || db->speeds.empty()) return 0.0;
   hydro::InterpolationOptions io;
   io.hold_speed = true;
   double k = U * hydro::damping_inf_at(*db, U, io)(5, 1);  // N ⊃ U B₆₂ ψ
@@ -33,7 +31,13 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
       k = std::max(k, U * (hydro::radiation_at(*db, w, U, io).damping(5, 1) -
                            hydro::radiation_at(*db, w, 0.0, io).damping(5, 1)));
   }
-  r.stiffness(5) += 2.0 * std::max(0.0, k);
+  return 2.0 * std::max(0.0, k);
+}
+
+Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOptions& o, double U,
+                           const hydro::Database* db) {
+  Restraint r = towing_restraint(hull, we, o);
+  r.stiffness(5) += speed_yaw_stiffness(db, U);
   return r;
 }
 

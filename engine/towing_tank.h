@@ -58,6 +58,9 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
 /// and pitch in head seas, so this changes no head-sea heave or pitch of the linear model.
 Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
                            const TowingOptions& opts, double speed_m_s, const hydro::Database* db);
+/// That added yaw stiffness [N m/rad] alone (0 without a database or at U = 0); the scenario
+/// runner adds it to a vessel's `restraint` the same way (engine/runner.cpp, engine/metrics.cpp).
+double speed_yaw_stiffness(const hydro::Database* db, double speed_m_s);
 
 /// Runs one case. Throws seaway::Error on ω_e ≤ 0.
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,

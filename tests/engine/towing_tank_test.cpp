@@ -4,7 +4,11 @@
 // with the linear model within 3% (0.02 absolute where the RAO is below 0.1) at Fn 0 and 0.2,
 // λ/L from 0.5 to 3; and the box barge's roll in beam seas away from roll resonance (at
 // resonance the quadratic bilge drag, which the linear model drops, limits the roll — see
-// docs/physics.md). Both sides use the same hull, coefficients and panel forces.
+// docs/physics.md). Both sides use the same hull, coefficients and panel forces. This is the
+// consistency of the constant-coefficient model (a hull without a hydrodynamic database): the
+// bundled wigley3 now carries strip theory (tests/engine/hydro_forces_speed_test.cpp checks that
+// model), so the test gives it back the constant estimates its file carried before (A33 = m,
+// A55 = I55, A44 = 0.2 I44; B33, B55 for a damping ratio of 0.2, B44 for 0.05).
 #include "engine/towing_tank.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +26,17 @@ struct Pair {
   buoyancy::Vector6c linear;
   double k;
 };
+
+buoyancy::Hull wigley3_with_constant_estimates() {
+  buoyancy::Hull h = config::load_hull("wigley3");
+  h.hydrodynamics = {};
+  Eigen::Matrix<double, 6, 1> a, b;
+  a << 3.894, 62.308, 77.885, 0.1717, 43.81, 35.048;
+  b << 0, 0, 390.5, 0.685, 201.1, 0;
+  h.added_mass = a.asDiagonal();
+  h.linear_damping = b.asDiagonal();
+  return h;
+}
 
 Pair run(const buoyancy::Hull& h, double fn, double mu, double lambda_over_l) {
   const double L = h.extent_m().x(), U = fn * std::sqrt(9.81 * L);
@@ -48,7 +63,7 @@ void expect_close(double phys, double lin, const char* what, double fn, double l
 }
 
 TEST(TowingTank, WigleyIIIHeadSeasMatchesTheLinearModel) {
-  const buoyancy::Hull h = config::load_hull("wigley3");
+  const buoyancy::Hull h = wigley3_with_constant_estimates();
   for (double fn : {0.0, 0.2}) {
     for (double lol : {0.5, 0.8, 1.1, 1.5, 2.0, 3.0}) {
       const Pair p = run(h, fn, M_PI, lol);
@@ -78,7 +93,7 @@ TEST(TowingTank, BoxBargeRollInBeamSeas) {
 TEST(TowingTank, SteepWavesShowTheNonlinearity) {
   // at H/λ = 1/20 near the heave/pitch peak the response departs from the linear model and the
   // second harmonic grows: the measurement is able to see the nonlinearity
-  const buoyancy::Hull h = config::load_hull("wigley3");
+  const buoyancy::Hull h = wigley3_with_constant_estimates();
   const double L = h.extent_m().x(), k = 2 * M_PI / (1.2 * L), w = std::sqrt(9.81 * k);
   TowingCase c;
   c.speed_m_s = 0.2 * std::sqrt(9.81 * L);
