@@ -126,12 +126,14 @@ static std::shared_ptr<const FittedRadiation> fitted_radiation(
 }
 
 RadiationElement::RadiationElement(std::shared_ptr<const hydro::Database> db, double U,
-                                   double substep_s, bool convolution)
+                                   double substep_s, bool convolution,
+                                   const Matrix6d* rigid_body_mass)
     : db_(std::move(db)), h_(substep_s), convolution_(convolution), U_(U) {
   const double u = clamp_speed(*db_, U);
   fit_ = fitted_radiation(db_, u, U, convolution_);
   a_inf_ = hydro::added_mass_inf_at(*db_, u, hold_speed());
   b_inf_ = hydro::damping_inf_at(*db_, u, hold_speed());
+  if (rigid_body_mass) b_visc_ = hydro::equivalent_viscous_damping(*db_, u, *rigid_body_mass);
 }
 
 void RadiationElement::contribute_added_mass(Matrix6d& A) const {
@@ -177,7 +179,7 @@ void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementStat
   const Vector6d nu_x = s.have_last && U_ > 0.0 ? Vector6d(1.5 * nu - 0.5 * s.last_nu) : nu;
   s.last_nu = nu;
   s.have_last = true;
-  const Vector6d f = -b_inf_ * nu_x + s.mu;
+  const Vector6d f = -(b_inf_ + b_visc_) * nu_x + s.mu;
   acc.force_B += f.head<3>();
   acc.torque_B += f.tail<3>();
 }

@@ -46,9 +46,12 @@ struct FittedRadiation {
 
 class RadiationElement final : public ForceElement {
  public:
-  /// Fits the state space (or samples the kernel for the convolution) once, at speed U.
+  /// Fits the state space (or samples the kernel for the convolution) once, at speed U. With
+  /// the rigid-body mass matrix (about G, body axes) the database's equivalent linear viscous
+  /// damping (hydro::equivalent_viscous_damping: Ikeda's roll damping of strip theory) acts on
+  /// ν' beside B(∞); without it (nullptr) it is left out.
   RadiationElement(std::shared_ptr<const hydro::Database> db, double speed_m_s, double substep_s,
-                   bool convolution = false);
+                   bool convolution = false, const Matrix6d* rigid_body_mass = nullptr);
   const char* name() const override { return "radiation"; }
   void contribute_added_mass(Matrix6d& A) const override;
   std::unique_ptr<ElementState> make_state(const VesselDef& vessel) const override;
@@ -64,6 +67,8 @@ class RadiationElement final : public ForceElement {
   /// A(∞, U) (into the preconditioner) and the database's B(∞, U) (on ν').
   const Matrix6d& added_mass_inf() const { return a_inf_; }
   const Matrix6d& damping_inf() const { return b_inf_; }
+  /// The equivalent linear viscous damping applied beside B(∞) (zero when none).
+  const Matrix6d& viscous_damping() const { return b_visc_; }
   double speed_m_s() const { return U_; }
   /// ν' = (v_B − U x̂, ω_B): the velocity radiation acts on.
   Eigen::Matrix<double, 6, 1> perturbation(const ForceInput& in) const;
@@ -74,7 +79,7 @@ class RadiationElement final : public ForceElement {
   bool convolution_;
   double U_;
   std::shared_ptr<const FittedRadiation> fit_;
-  Matrix6d a_inf_, b_inf_;
+  Matrix6d a_inf_, b_inf_, b_visc_ = Matrix6d::Zero();
 };
 
 class DiffractionElement final : public ForceElement {

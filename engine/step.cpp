@@ -75,8 +75,9 @@ VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions&
   if (opts.added_mass_coriolis) add(std::make_unique<AddedMassCoriolisElement>());
   add(std::make_unique<GravityElement>(opts.gravity_m_s2));
   if (with_db) {
+    const Matrix6d m_rb = h.mass_matrix();
     radiation = add(std::make_unique<RadiationElement>(database, speed_m_s, opts.substep_s,
-                                                       opts.radiation_convolution));
+                                                       opts.radiation_convolution, &m_rb));
     if (has_scattered_excitation(*database))
       diffraction = add(std::make_unique<DiffractionElement>(database, speed_m_s));
   }

@@ -395,4 +395,22 @@ const char* method_name(Method m) {
   return "?";
 }
 
+Matrix6d equivalent_viscous_damping(const Database& db, double U, const Matrix6d& M) {
+  bool any = false;
+  for (const auto& sd : db.speeds) any = any || !sd.viscous_damping.empty();
+  if (!any || !db.has_hydrostatic_stiffness || db.omegas_rad_s.empty()) return Matrix6d::Zero();
+  const double C44 = db.hydrostatic_stiffness(3, 3);
+  if (!(C44 > 0.0)) return Matrix6d::Zero();
+  InterpolationOptions o;
+  o.hold_speed = true;
+  const double w_lo = db.omegas_rad_s.front(), w_hi = db.omegas_rad_s.back();
+  // ω₄ = √(C44 / (M44 + A44(ω₄))), from A(∞); A44 varies slowly, a few iterations converge
+  double w = std::sqrt(C44 / (M(3, 3) + added_mass_inf_at(db, U, o)(3, 3)));
+  for (int k = 0; k < 8; ++k) {
+    w = std::clamp(w, w_lo, w_hi);
+    w = std::sqrt(C44 / (M(3, 3) + radiation_at(db, w, U, o).added_mass(3, 3)));
+  }
+  return radiation_at(db, std::clamp(w, w_lo, w_hi), U, o).viscous_damping;
+}
+
 }  // namespace seaway::hydro

@@ -113,6 +113,16 @@ struct Radiation {
   Matrix6d viscous_damping = Matrix6d::Zero();  ///< equivalent linear viscous damping
 };
 
+/// The database's equivalent linear viscous damping (e.g. Ikeda's roll damping) as ONE
+/// constant matrix, the value at the undamped roll natural frequency ω₄ = √(C44 / (M44 +
+/// A44(ω₄))) (fixed point from A(∞), M the rigid-body mass matrix about G, C44 the database's
+/// hydrostatic stiffness), at speed U (nearest speed outside the data; ω₄ held inside the
+/// frequency range). An equivalent linearisation is made at one amplitude and frequency; the roll
+/// resonance is where the damping matters, so both the time domain (engine/hydro_forces.h) and
+/// the linear model (hydro/linear_model.h) apply this same value at every frequency. Zero when
+/// the database has no viscous damping, no hydrostatic stiffness or C44 ≤ 0.
+Matrix6d equivalent_viscous_damping(const Database& db, double speed_m_s, const Matrix6d& mass);
+
 /// A(ω_e), B(ω_e) by linear interpolation in ω_e and speed U.
 Radiation radiation_at(const Database& db, double omega_e_rad_s, double speed_m_s,
                        const InterpolationOptions& opts = {});

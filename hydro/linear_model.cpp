@@ -27,7 +27,10 @@ buoyancy::Hull panel_hull(const buoyancy::Hull& hull, const Database* db) {
 LinearModel::LinearModel(const buoyancy::Hull& hull, const Database* db, double U,
                          const LinearModelOptions& opts)
     : hull_(panel_hull(hull, db)), panel_(hull_, U, opts.panel), db_(db), U_(U), opts_(opts) {
-  if (db_) validate(*db_, db_->source.empty() ? db_->label : db_->source);
+  if (db_) {
+    validate(*db_, db_->source.empty() ? db_->label : db_->source);
+    viscous_ = equivalent_viscous_damping(*db_, U_, panel_.mass());
+  }
 }
 
 double LinearModel::encounter_frequency(double omega, double mu) const {
@@ -54,7 +57,9 @@ Vector6c LinearModel::response(double omega, double mu) const {
   const Matrix6d& C = panel_.stiffness();
   // B_visc: the linearised panel/hull damping; the constant added mass of the hull file is
   // replaced by A(ω_e)
-  const Matrix6d B = r.damping + r.viscous_damping + panel_.damping();
+  // the database's viscous damping as the time domain applies it: one equivalent linear value,
+  // at the roll natural frequency (hydro::equivalent_viscous_damping)
+  const Matrix6d B = r.damping + viscous_ + panel_.damping();
   Eigen::Matrix<std::complex<double>, 6, 6> H;
   const std::complex<double> i(0.0, 1.0);
   for (int a = 0; a < 6; ++a)

@@ -8,9 +8,11 @@
 // the quadratic hull damping, not the per-panel pressure drag nor the hull file's linear
 // damping estimates, which stood in for radiation), A(ω_e), B(ω_e) (radiation, interpolated at the
 // encounter frequency and speed) and F_sc(ω, β, U) from the database, plus the database's own
-// equivalent viscous damping when it has one. Without a database (Method::kConstantEstimate) it is
-// buoyancy::LinearModel. Phases are leads over the wave elevation at G; axes world-aligned with the
-// hull along +x. Valid for small motions; forward speed through the database's speed axis.
+// equivalent viscous damping when it has one, as one value at the roll natural frequency
+// (hydro::equivalent_viscous_damping), exactly as the time domain applies it. Without a database
+// (Method::kConstantEstimate) it is buoyancy::LinearModel. Phases are leads over the wave elevation
+// at G; axes world-aligned with the hull along +x. Valid for small motions; forward speed through
+// the database's speed axis.
 #include <memory>
 #include <optional>
 
@@ -47,6 +49,7 @@ class LinearModel {
   const Database* db_;
   double U_;
   LinearModelOptions opts_;
+  Matrix6d viscous_ = Matrix6d::Zero();  ///< equivalent_viscous_damping of the database
 };
 
 }  // namespace seaway::hydro
