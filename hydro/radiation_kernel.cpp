@@ -235,34 +235,33 @@ RadiationKernel radiation_kernel(const Database& db, double U, const KernelOptio
   return rk;
 }
 
-Matrix6d added_mass_from_kernel(const RadiationKernel& rk, double w) {
-  // A(ω) = A∞ − (1/ω) ∫₀^T K(t) sin ωt dt  (Ogilvie 1964)
-  Matrix6d a = rk.added_mass_inf;
+namespace {
+
+// ∫₀^T K_ij(t) f(ω t) dt of every active coupling, K linear between its samples (seg: the
+// exact integral of one linear piece against sin or cos); zero for inactive couplings
+template <class Segment>
+Matrix6d kernel_integral(const RadiationKernel& rk, double w, Segment seg) {
+  Matrix6d s = Matrix6d::Zero();
   const double h = rk.dt_s;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       if (!rk.active(i, j)) continue;
-      double s = 0;
       for (std::size_t k = 0; k + 1 < rk.K.size(); ++k)
-        s += sin_segment(k * h, (k + 1) * h, rk.K[k](i, j), rk.K[k + 1](i, j), w);
-      a(i, j) -= s / w;
+        s(i, j) += seg(k * h, (k + 1) * h, rk.K[k](i, j), rk.K[k + 1](i, j), w);
     }
-  return a;
+  return s;
+}
+
+}  // namespace
+
+Matrix6d added_mass_from_kernel(const RadiationKernel& rk, double w) {
+  // A(ω) = A∞ − (1/ω) ∫₀^T K(t) sin ωt dt  (Ogilvie 1964)
+  return rk.added_mass_inf - kernel_integral(rk, w, sin_segment) / w;
 }
 
 Matrix6d damping_from_kernel(const RadiationKernel& rk, double w) {
   // B(ω) = B∞ + ∫₀^T K(t) cos ωt dt
-  Matrix6d b = rk.damping_inf;
-  const double h = rk.dt_s;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      if (!rk.active(i, j)) continue;
-      double s = 0;
-      for (std::size_t k = 0; k + 1 < rk.K.size(); ++k)
-        s += cos_segment(k * h, (k + 1) * h, rk.K[k](i, j), rk.K[k + 1](i, j), w);
-      b(i, j) += s;
-    }
-  return b;
+  return rk.damping_inf + kernel_integral(rk, w, cos_segment);
 }
 
 RadiationConvolution::RadiationConvolution(const RadiationKernel& rk, double h) : h_(h) {
