@@ -33,8 +33,8 @@ foreach(name ${fuzz_targets})
                COMMAND ${exe} -runs=3000 -rss_limit_mb=2048 -max_len=65536
                        -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict ${work} ${corpus})
       set(fuzz_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
-      if(name STREQUAL "bem_file")  # the suppressed stack needs the slow unwinder (scripts/fuzz.sh)
-        list(APPEND fuzz_env "ASAN_OPTIONS=fast_unwind_on_malloc=0:malloc_context_size=100")
+      if(name STREQUAL "bem_file")  # the reader child's memory cap under ASan (scripts/fuzz.sh)
+        list(APPEND fuzz_env "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=1024")
       endif()
       set_tests_properties(fuzz.${name}.libfuzzer PROPERTIES LABELS "unit;fuzz"
         ENVIRONMENT "${fuzz_env}")

@@ -1,42 +1,60 @@
-// libFuzzer target for the binary importers (config/hydro/capytaine.h NetCDF, bemio.h HDF5):
-// the input is written to a scratch file and read by both. Every input must end in a database
-// or a seaway::Error (libnetcdf/libhdf5 themselves are not instrumented).
+// libFuzzer target for the binary importers (config/hydro/capytaine.h NetCDF, bemio.h HDF5),
+// read as the loader reads them: in a child process (config/hydro/isolated_read.h). The input
+// is written to a scratch file and read by both; every input must end in a database or one
+// seaway::Error in this process, whatever libnetcdf/libhdf5 do in the child (they are not
+// instrumented; some corrupted files make them abort or segfault: docs/fuzzing.md).
 //   build/fuzz/fuzz/seaway_bem_file_fuzz -max_total_time=180 fuzz/corpus/bem_file-work
 //   fuzz/corpus/bem_file
+// A sanitizer report from the child (our code is instrumented there as here) is printed once
+// per distinct SUMMARY line, with the input's size, so that a long run's log shows it; the
+// child's libFuzzer death callback also writes the input as a crash artifact.
 #include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "config/hydro/bemio.h"
 #include "config/hydro/capytaine.h"
+#include "config/hydro/isolated_read.h"
 #include "core/error.h"
 
-// Both importers on one file: each must end in a database or a seaway::Error.
-static void read_both(const std::string& path) {
-  try {
-    (void)seaway::config::read_capytaine(path);
-  } catch (const seaway::Error&) {
-  }
-  try {
-    (void)seaway::config::read_bemio(path);
-  } catch (const seaway::Error&) {
+namespace {
+
+void report_child(const std::string& diagnostics, std::size_t size) {
+  static std::set<std::string> seen;
+  const std::size_t at = diagnostics.find("SUMMARY: ");
+  if (at == std::string::npos) return;
+  const std::string summary = diagnostics.substr(at, diagnostics.find('\n', at) - at);
+  if (seen.insert(summary).second)
+    std::fprintf(stderr, "bem_file: child of a %zu-byte input: %s\n", size, summary.c_str());
+}
+
+// Both importers on one file, each in a child: each must end in a database or a seaway::Error.
+void read_both(const std::string& path, std::size_t size) {
+  using seaway::config::read_isolated;
+  const auto limits = seaway::config::reader_limits(path);
+  for (int which = 0; which < 2; ++which) {
+    std::string diagnostics;
+    try {
+      if (which == 0)
+        (void)read_isolated(
+            path, "libnetcdf", "Capytaine NetCDF",
+            [&] { return seaway::config::read_capytaine(path); }, limits, &diagnostics);
+      else
+        (void)read_isolated(
+            path, "libhdf5", "BEMIO HDF5", [&] { return seaway::config::read_bemio(path); }, limits,
+            &diagnostics);
+    } catch (const seaway::Error&) {
+    }
+    report_child(diagnostics, size);
   }
 }
 
-// libhdf5 and libnetcdf allocate global caches lazily, on the first file that reaches a code
-// path; the memory stays reachable from their globals until exit (LeakSanitizer finds nothing at
-// exit), but libFuzzer's per-input leak check reports it against the input that happened to
-// trigger it (seen: 424 bytes from libhdf5 after 32 runs, not reproducible alone). Reading the
-// seed files once before fuzzing makes those allocations outside any input.
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  for (const char* seed :
-       {"/../fuzz/corpus/bem_file/bemio.h5", "/../fuzz/corpus/bem_file/capytaine.nc"})
-    read_both(std::string(SEAWAY_FUZZ_ASSETS) + seed);
-  return 0;
-}
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/seaway_bem_fuzz_" + std::to_string(::getpid());
@@ -44,6 +62,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  read_both(path);
+  read_both(path, size);
   return 0;
 }

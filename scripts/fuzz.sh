@@ -22,10 +22,11 @@ mkdir -p "$work"
 cd "$build/work"
 # third-party leaks seaway cannot free (fuzz/lsan.supp says which and why)
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-# bem_file: the leak's stack runs through uninstrumented libnetcdf/libhdf5; only the slow unwinder
-# sees the NC4_open frame the suppression names
+# bem_file: the libraries run in a child (config/hydro/isolated_read.h), whose address-space limit
+# ASan cannot have; ASan's allocator refuses > 1 GiB instead (malloc returns NULL, as under the
+# limit), so a corrupted file's multi-gigabyte request is the library's error, not an OOM report
 if [ "$name" = bem_file ]; then
-  export ASAN_OPTIONS="fast_unwind_on_malloc=0:malloc_context_size=100${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+  export ASAN_OPTIONS="allocator_may_return_null=1:max_allocation_size_mb=1024${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 fi
 exec "$build/fuzz/seaway_${name}_fuzz" -max_total_time="$secs" -rss_limit_mb=2048 \
   -max_len=65536 -dict="$root/fuzz/dict/$name.dict" -artifact_prefix="$work-" -print_final_stats=1 \

@@ -7,6 +7,7 @@
 #include "config/hydro/bemio.h"
 #include "config/hydro/cache.h"
 #include "config/hydro/capytaine.h"
+#include "config/hydro/isolated_read.h"
 #include "config/hydro/wamit.h"
 #include "core/error.h"
 #include "hydro/strip_theory.h"
@@ -122,10 +123,15 @@ std::optional<hydro::Database> load_hydrodynamics(
         break;
       }
       case K::kCapytaine:
-        db = read_capytaine(hs.file);
+        // in a child process: libnetcdf/libhdf5 can crash on a corrupted file
+        db = read_isolated(
+            hs.file, "libnetcdf", "Capytaine NetCDF", [&] { return read_capytaine(hs.file); },
+            reader_limits(hs.file));
         break;
       case K::kBemio:
-        db = read_bemio(hs.file, hs.body);
+        db = read_isolated(
+            hs.file, "libhdf5", "BEMIO HDF5", [&] { return read_bemio(hs.file, hs.body); },
+            reader_limits(hs.file));
         break;
       case K::kStripTheory: {
         // computed about G in body axes already: no reference-point transform

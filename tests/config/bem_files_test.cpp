@@ -5,13 +5,19 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <netcdf.h>
+#include <sys/wait.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <fstream>
 
 #include "config/hydro/bemio.h"
+#include "config/hydro/cache.h"
 #include "config/hydro/capytaine.h"
+#include "config/hydro/isolated_read.h"
 #include "core/error.h"
 #include "tests/support/scratch.h"
 
@@ -197,6 +203,128 @@ TEST(Bemio, RejectsMissingFrequenciesAndBodies) {
   }
   write_bemio(dir / "b.h5");
   EXPECT_THROW(read_bemio(dir / "b.h5", 2), Error);
+}
+
+// --- the loader's way: in a child process (config/hydro/isolated_read.h) -------------------
+
+TEST(IsolatedRead, GivesTheSameDatabaseBitForBit) {
+  const auto dir = testing::scratch_dir("isolated_ok");
+  write_capytaine(dir / "c.nc");
+  write_bemio(dir / "b.h5");
+  const auto c = read_isolated(dir / "c.nc", "libnetcdf", "Capytaine NetCDF",
+                               [&] { return read_capytaine(dir / "c.nc"); });
+  EXPECT_EQ(database_to_json(c, ""), database_to_json(read_capytaine(dir / "c.nc"), ""));
+  check_values(c);
+  const auto b = read_isolated(dir / "b.h5", "libhdf5", "BEMIO HDF5",
+                               [&] { return read_bemio(dir / "b.h5"); });
+  EXPECT_EQ(database_to_json(b, ""), database_to_json(read_bemio(dir / "b.h5"), ""));
+}
+
+TEST(IsolatedRead, KeepsTheImportersMessage) {
+  const auto dir = testing::scratch_dir("isolated_bad");
+  write_capytaine(dir / "n.nc", true);
+  std::string in_process, isolated;
+  try {
+    read_capytaine(dir / "n.nc");
+  } catch (const Error& e) {
+    in_process = e.what();
+  }
+  try {
+    read_isolated(dir / "n.nc", "libnetcdf", "Capytaine NetCDF",
+                  [&] { return read_capytaine(dir / "n.nc"); });
+  } catch (const Error& e) {
+    isolated = e.what();
+  }
+  EXPECT_FALSE(in_process.empty());
+  EXPECT_EQ(isolated, in_process);
+}
+
+// An 18 KB corrupted NetCDF-4 file found by fuzzing: inside nc_open, libnetcdf/libhdf5 free an
+// invalid pointer or read through one, and the process dies ("munmap_chunk(): invalid pointer"
+// and SIGABRT, or SIGSEGV; under ASan a SEGV in H5G__link_release_table). Which of those, or a
+// plain "not a NetCDF file", depends on what garbage the library reads (the heap's layout), so
+// the tests below accept any of them and require one line and a living process.
+const std::filesystem::path kCrasher =
+    std::filesystem::path(SEAWAY_SOURCE_DIR) / "fuzz/corpus/bem_file/libc_free_abort.nc";
+
+bool crashed_or_refused(const std::string& m) {
+  return m.find("libnetcdf crashed reading it (") != std::string::npos ||
+         m.find("not a NetCDF file") != std::string::npos;
+}
+
+TEST(IsolatedRead, ACorruptedFileIsOneLineWhateverTheLibraryDoes) {
+  try {
+    read_isolated(kCrasher, "libnetcdf", "Capytaine NetCDF",
+                  [&] { return read_capytaine(kCrasher); });
+    FAIL() << "the corrupted file was read";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(kCrasher.string() + ": ", 0), 0u) << m;
+    EXPECT_TRUE(crashed_or_refused(m)) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  // and the library still works in this process's next child
+  const auto dir = testing::scratch_dir("isolated_after");
+  write_capytaine(dir / "c.nc");
+  check_values(read_isolated(dir / "c.nc", "libnetcdf", "Capytaine NetCDF",
+                             [&] { return read_capytaine(dir / "c.nc"); }));
+}
+
+TEST(IsolatedRead, ALibraryCrashSaysWhatDiedAndItsLastWords) {
+  const auto dir = testing::scratch_dir("isolated_abort");
+  write_capytaine(dir / "c.nc");
+  try {
+    read_isolated(dir / "c.nc", "libnetcdf", "Capytaine NetCDF", []() -> hydro::Database {
+      std::fprintf(stderr, "HDF5-DIAG: something\nfree(): invalid pointer\n");
+      std::abort();  // what glibc does after that message
+    });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "c.nc").string() +
+                  ": libnetcdf crashed reading it (Aborted: free(): invalid pointer); the file "
+                  "is corrupted or not a Capytaine NetCDF file");
+  }
+  try {  // the memory limit
+    core::IsolationLimits l;
+    l.memory_bytes = std::size_t(64) << 20;
+    read_isolated(
+        dir / "c.nc", "libhdf5", "BEMIO HDF5", []() -> hydro::Database { throw std::bad_alloc(); },
+        l);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "c.nc").string() +
+                                         ": reading it needed more than 64 MiB; the file is "
+                                         "corrupted or not a BEMIO HDF5 file");
+  }
+}
+
+TEST(IsolatedRead, TheCliSaysOneLineAndExitsOne) {
+  const auto dir = testing::scratch_dir("isolated_cli");
+  {
+    std::ofstream h(dir / "crash.json");
+    h << R"({"name": "crash", "geometry": {"generator": "hemisphere", "radius_m": 5.0,
+                                                "deck_above_m": 1.0},
+             "float_at_draft_m": 4.0, "kg_m": 3.0, "gyradii_m": [2.5, 2.5, 2.5],
+             "hydrodynamics": {"capytaine": ")"
+      << kCrasher.string() << R"("}})";
+  }
+  const std::string cmd = std::string(SEAWAY_BINARY) + " hydro --hull " +
+                          (dir / "crash.json").string() + " --out " + (dir / "out").string() +
+                          " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(st), 1) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_NE(
+      out.find("seaway: error: " + (dir / "crash.json").string() + ": " + kCrasher.string() + ": "),
+      std::string::npos)
+      << out;
+  EXPECT_TRUE(crashed_or_refused(out)) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "crash.1"));
 }
 
 }  // namespace
