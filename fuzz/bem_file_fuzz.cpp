@@ -5,6 +5,9 @@
 // instrumented; some corrupted files make them abort or segfault: docs/fuzzing.md).
 //   build/fuzz/fuzz/seaway_bem_file_fuzz -max_total_time=180 fuzz/corpus/bem_file-work
 //   fuzz/corpus/bem_file
+// SEAWAY_BEM_FUZZ_IN_PROCESS=1 reads in this process instead: coverage-guided (a child's
+// coverage never reaches libFuzzer), but a library crash then ends the process, so long runs
+// use libFuzzer's fork mode, which survives them (scripts/fuzz.sh bem_file; docs/fuzzing.md).
 // A sanitizer report from the child (our code is instrumented there as here) is printed once
 // per distinct SUMMARY line, with the input's size, so that a long run's log shows it; the
 // child's libFuzzer death callback also writes the input as a crash artifact.
@@ -13,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <string>
@@ -33,10 +37,29 @@ void report_child(const std::string& diagnostics, std::size_t size) {
     std::fprintf(stderr, "bem_file: child of a %zu-byte input: %s\n", size, summary.c_str());
 }
 
+bool in_process() {
+  static const bool yes = [] {
+    const char* v = std::getenv("SEAWAY_BEM_FUZZ_IN_PROCESS");
+    return v && std::string(v) == "1";
+  }();
+  return yes;
+}
+
 // Both importers on one file, each in a child: each must end in a database or a seaway::Error.
 void read_both(const std::string& path, std::size_t size) {
   using seaway::config::read_isolated;
   const auto limits = seaway::config::reader_limits(path);
+  if (in_process()) {
+    try {
+      (void)seaway::config::read_capytaine(path);
+    } catch (const seaway::Error&) {
+    }
+    try {
+      (void)seaway::config::read_bemio(path);
+    } catch (const seaway::Error&) {
+    }
+    return;
+  }
   for (int which = 0; which < 2; ++which) {
     std::string diagnostics;
     try {

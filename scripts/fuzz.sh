@@ -28,6 +28,17 @@ export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPT
 if [ "$name" = bem_file ]; then
   export ASAN_OPTIONS="allocator_may_return_null=1:max_allocation_size_mb=1024${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 fi
+# bem_file's long runs read in process (coverage-guided) under libFuzzer's fork mode, which goes on
+# after the crashes libnetcdf/libhdf5 have on some corrupted files (they are the libraries' own;
+# seaway reads in a child and says one line: config/hydro/isolated_read.h). Each crash is kept
+# as build/fuzz/work/bem_file-crash-* (or in fork mode crash-* in build/fuzz/work) for triage.
+if [ "$name" = bem_file ] && [ "${SEAWAY_BEM_FUZZ_IN_PROCESS:-1}" = 1 ]; then
+  export SEAWAY_BEM_FUZZ_IN_PROCESS=1
+  # libnetcdf's own NC4_open leak (fuzz/lsan.supp) runs through uninstrumented frames that only
+  # the slow unwinder sees
+  export ASAN_OPTIONS="fast_unwind_on_malloc=0:malloc_context_size=100:$ASAN_OPTIONS"
+  set -- -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 "$@"
+fi
 exec "$build/fuzz/seaway_${name}_fuzz" -max_total_time="$secs" -rss_limit_mb=2048 \
   -max_len=65536 -dict="$root/fuzz/dict/$name.dict" -artifact_prefix="$work-" -print_final_stats=1 \
   "$@" "$work" "$root/fuzz/corpus/$name"

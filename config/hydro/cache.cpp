@@ -18,7 +18,7 @@ namespace {
 
 // Bump when strip theory's algorithm or this file format changes: old entries then miss.
 constexpr const char* kFormat = "seaway-hydro-cache 1";
-constexpr const char* kAlgorithm = "strip_theory STF1970 rev 1";
+constexpr const char* kAlgorithm = "strip_theory STF1970 rev 2";  // rev 2: Ikeda eddy making
 
 // FNV-1a, 64 bit (Fowler, Noll, Vo): a content hash for cache names, not for security
 struct Fnv {
