@@ -29,8 +29,12 @@ foreach(name ${fuzz_targets})
     if(SEAWAY_BUILD_TESTS)
       set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
       file(MAKE_DIRECTORY ${work})
+      set(runs 3000)
+      if(name STREQUAL "bem_file")  # two reader processes per input: ~15 runs/s
+        set(runs 300)
+      endif()
       add_test(NAME fuzz.${name}.libfuzzer
-               COMMAND ${exe} -runs=3000 -rss_limit_mb=2048 -max_len=65536
+               COMMAND ${exe} -runs=${runs} -rss_limit_mb=2048 -max_len=65536
                        -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict ${work} ${corpus})
       set(fuzz_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
       if(name STREQUAL "bem_file")  # the reader child's memory cap under ASan (scripts/fuzz.sh)

@@ -56,7 +56,8 @@ struct H5 {
     H5Sget_simple_extent_dims(s, dims.data(), nullptr);
     // a small file can declare a huge dataset (chunks never written read as the fill value):
     // cap the implied size before allocating
-    constexpr hsize_t kMaxValues = 50'000'000;  // 400 MB of doubles
+    // (a large real database: 1000 frequencies × 100 headings × 60 dofs = 6e6 values)
+    constexpr hsize_t kMaxValues = 10'000'000;  // 80 MB of doubles
     hsize_t n = 1;
     for (hsize_t x : dims) {
       if (x != 0 && n > kMaxValues / x) {

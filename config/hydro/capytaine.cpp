@@ -52,7 +52,8 @@ struct Nc {
   std::vector<double> values(int v, const char* name, std::size_t expect) const {
     // a small file can declare a huge variable (unwritten data reads as the fill value): cap
     // the implied size before allocating
-    constexpr std::size_t kMaxValues = 50'000'000;  // 400 MB of doubles
+    // (a large real database: 1000 frequencies × 100 headings × 60 dofs = 6e6 values)
+    constexpr std::size_t kMaxValues = 10'000'000;  // 80 MB of doubles
     if (expect > kMaxValues)
       fail(name, "more than " + std::to_string(kMaxValues) + " values (the limit of a variable)");
     if (expect == 0) fail(name, "empty");

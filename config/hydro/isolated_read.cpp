@@ -11,9 +11,10 @@ namespace seaway::config {
 
 core::IsolationLimits reader_limits(const std::filesystem::path& file) {
   core::IsolationLimits l;
+  l.memory_bytes = std::size_t(512) << 20;
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
-  if (!ec) l.memory_bytes += 16 * static_cast<std::size_t>(size);
+  if (!ec) l.memory_bytes += 32 * static_cast<std::size_t>(size);
   return l;
 }
 

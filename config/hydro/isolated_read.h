@@ -24,7 +24,10 @@ hydro::Database read_isolated(const std::filesystem::path& file, const std::stri
                               const core::IsolationLimits& limits = {},
                               std::string* diagnostics = nullptr);
 
-/// The limits the loader uses for `file`: 2 GiB plus 16 bytes per byte of the file, 120 s CPU.
+/// The limits the loader uses for `file`: 512 MiB plus 32 bytes per byte of the file (HDF5 data
+/// can be compressed; a real database's arrays are a few MB), 120 s CPU. Measured: an 18 KB
+/// corrupted BEMIO file makes libhdf5 take 1.17 GB and 4.4 s before its read fails; under this
+/// limit its allocation fails at once and the read ends in the importer's error (0.13 s).
 core::IsolationLimits reader_limits(const std::filesystem::path& file);
 
 }  // namespace seaway::config
