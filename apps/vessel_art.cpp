@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "buoyancy/encounter.h"
 #include "buoyancy/mesh_io.h"
 #include "buoyancy/rao_closed_form.h"
 #include "config/scenario_json.h"
@@ -167,8 +168,18 @@ RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel mode
     // a hull whose time domain uses a hydrodynamic database is compared with the linear model
     // of the same database (hydro::LinearModel); without one, the panel model's
     const std::shared_ptr<const hydro::Database> db = hydro::load_database(hull);
+    if (db) {
+      // the impedance at each component's own encounter frequency, the excitation tabulated
+      // (the response's resonance ridge is too narrow for a table: hydro::LinearResponder);
+      // the responder keeps its models, which keep a pointer to the database: hold it too
+      db_ = db;
+      responder_ = std::make_shared<const hydro::LinearResponder>(
+          hull, *db, linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13), linspace(w_lo, w_hi, 30), lo,
+          parallel_build);
+      return;
+    }
     table_ =
-        hydro::linear_model_table(hull, db.get(), linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13),
+        hydro::linear_model_table(hull, nullptr, linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13),
                                   linspace(w_lo, w_hi, 30), lo, parallel_build);
     return;
   }
@@ -197,12 +208,40 @@ std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull, double rho, doub
 
 void RaoShip::bind(const ocean::WaveField& field) {
   rao_ = std::make_unique<buoyancy::RaoVessel>(table_, field);
+  field_ = &field;
+  const std::lock_guard<std::mutex> lock(cache_mu_);
+  cache_.clear();
 }
 
 buoyancy::RaoMotion RaoShip::motion(const Eigen::Vector2d& xy, double heading_rad, double speed_m_s,
                                     double t) const {
   SEAWAY_CHECK(rao_ != nullptr, "RaoShip: not bound to a wave field");
-  return rao_->motion(xy.x(), xy.y(), heading_rad, std::max(speed_m_s, 0.0), t);
+  const double U = std::max(speed_m_s, 0.0);
+  if (!responder_) return rao_->motion(xy.x(), xy.y(), heading_rad, U, t);
+  const auto& comps = field_->components();
+  const std::lock_guard<std::mutex> lock(cache_mu_);
+  // the components' responses depend on speed and heading only: recomputed when either moves
+  // (0.01 m/s, 0.05°: well inside the resonance ridge's width, 2.5° for ship120)
+  if (cache_.size() != comps.size() || std::abs(U - cache_U_) > 0.01 ||
+      std::abs(std::remainder(heading_rad - cache_heading_, 2.0 * M_PI)) >
+          ocean::deg_to_rad(0.05)) {
+    cache_.resize(comps.size());
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      const auto& c = comps[i];
+      cache_[i] = responder_->response(U, buoyancy::encounter_angle(heading_rad, c.direction_rad),
+                                       c.omega_rad_s, std::hypot(c.kx(), c.ky()));
+    }
+    cache_U_ = U;
+    cache_heading_ = heading_rad;
+  }
+  buoyancy::RaoMotion m;
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const auto& c = comps[i];
+    const double psi = c.kx() * xy.x() + c.ky() * xy.y() - c.omega_rad_s * t + c.phase_rad;
+    const std::complex<double> e = std::polar(c.amplitude_m, -psi);  // a e^{−iψ}, as RaoVessel
+    for (int d : {2, 3, 4}) m.x[d] += (cache_[i][d] * e).real();     // heave, roll, pitch
+  }
+  return m;
 }
 
 HullPose RaoShip::pose(const Eigen::Vector2d& xy, double heading_rad, double speed_m_s,

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "buoyancy/rao_table.h"
 #include "buoyancy/rao_vessel.h"
 #include "engine/scenario.h"
+#include "hydro/linear_model.h"
 #include "ocean/wave_field.h"
 #include "render/cameras.h"
 #include "render/renderer.h"
@@ -97,10 +99,12 @@ class HullArt {
 /// Where a RaoShip's RAOs come from.
 enum class RaoModel {
   kClosedForm,  ///< Jensen, Mansour & Olsen: heave and pitch, no roll; instant
-  /// The hull's linear model (hydro::linear_model_table: with the hull's hydrodynamic database
-  /// when it has one, else the panel model's): heave, roll and pitch, deep water,
-  /// 4 speeds 0–0.35 √(gL) × 13 headings × 30 frequencies (λ from 0.25 L to 20 L); about 1 s
-  /// for ship120 on 2 cores.
+  /// The hull's linear model: heave, roll and pitch, deep water, 4 speeds 0–0.35 √(gL) × 13
+  /// headings × 30 frequencies (λ from 0.25 L to 20 L). With the hull's hydrodynamic database:
+  /// hydro::LinearResponder, each wave component's response from the impedance at its own
+  /// encounter frequency and the tabulated excitation (resolves the roll resonance's ridge),
+  /// cached while speed and heading stay put; else the panel model's response table
+  /// (hydro::linear_model_table). About 1–2 s to build for ship120 on 2 cores.
   kLinear,
 };
 
@@ -130,6 +134,13 @@ class RaoShip {
   RestPose rest_;
   buoyancy::RaoTable table_;
   std::unique_ptr<buoyancy::RaoVessel> rao_;
+  // kLinear with a database: per-component responses at (cache_U_, cache_heading_)
+  std::shared_ptr<const hydro::Database> db_;
+  std::shared_ptr<const hydro::LinearResponder> responder_;
+  const ocean::WaveField* field_ = nullptr;
+  mutable std::mutex cache_mu_;
+  mutable double cache_U_ = -1.0, cache_heading_ = 0.0;
+  mutable std::vector<buoyancy::Vector6c> cache_;
 };
 
 /// The ghost of a physics vessel, bound to field: the hull's linear model (heave, roll, pitch),

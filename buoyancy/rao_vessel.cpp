@@ -42,7 +42,7 @@ RaoTable closed_form_table(const MainParticulars& p, const std::vector<double>& 
 
 RaoTable tabulate_responses(const std::vector<double>& speeds, const std::vector<double>& mus,
                             const std::vector<double>& omegas, const ResponseAtSpeed& make,
-                            const std::string& label, bool parallel) {
+                            const std::string& label, bool parallel, const std::vector<Dof>& dofs) {
   // one model per speed, the speeds shared out over the process-wide pool; each speed's
   // entries land in their own slot, so the table does not depend on the thread count
   std::vector<std::vector<RaoTable::Entry>> per_speed(speeds.size());
@@ -52,12 +52,11 @@ RaoTable tabulate_responses(const std::vector<double>& speeds, const std::vector
         const double U = speeds[si];
         const std::function<Vector6c(double, double)> response = make(U);
         std::vector<RaoTable::Entry>& out = per_speed[si];
-        out.reserve(3 * mus.size() * omegas.size());
+        out.reserve(dofs.size() * mus.size() * omegas.size());
         for (double mu : mus)
           for (double w : omegas) {
             const Vector6c x = response(w, mu);
-            for (Dof d : {Dof::kHeave, Dof::kRoll, Dof::kPitch})
-              out.push_back({d, U, mu, w, x(static_cast<int>(d))});
+            for (Dof d : dofs) out.push_back({d, U, mu, w, x(static_cast<int>(d))});
           }
       } catch (...) {
         failed[si] = std::current_exception();  // rethrown on the calling thread below

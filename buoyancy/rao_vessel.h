@@ -52,14 +52,15 @@ RaoTable closed_form_table(const MainParticulars& p, const std::vector<double>& 
 /// A model's response function at one speed: (ω, μ) → the 6-DOF complex response.
 using ResponseAtSpeed = std::function<std::function<Vector6c(double, double)>(double speed_m_s)>;
 
-/// Tabulates heave, roll and pitch of the response functions make(U) on speeds × μ × ω (one
-/// model per speed, built by make on the pool's threads when parallel; the table does not
+/// Tabulates `dofs` (default heave, roll and pitch) of the response functions make(U) on speeds × μ
+/// × ω (one model per speed, built by make on the pool's threads when parallel; the table does not
 /// depend on the thread count). The loop behind linear_model_table and
 /// hydro::linear_model_table.
 RaoTable tabulate_responses(const std::vector<double>& speeds_m_s,
                             const std::vector<double>& mus_rad,
                             const std::vector<double>& omegas_rad_s, const ResponseAtSpeed& make,
-                            const std::string& label, bool parallel = true);
+                            const std::string& label, bool parallel = true,
+                            const std::vector<Dof>& dofs = {Dof::kHeave, Dof::kRoll, Dof::kPitch});
 
 /// Tabulates heave, roll and pitch of the linear frequency-domain model (buoyancy/
 /// linear_model.h: the hull's own panel forces linearised, one model per speed) on a grid —

@@ -3,8 +3,10 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <memory>
+#include <mutex>
 
 #include "buoyancy/rao_vessel.h"
+#include "core/error.h"
 #include "hydro/radiation_kernel.h"
 
 namespace seaway::hydro {
@@ -68,9 +70,9 @@ Vector6c LinearModel::excitation(double omega, double mu) const {
   return f;
 }
 
-Vector6c LinearModel::response(double omega, double mu) const {
-  if (!db_) return panel_.response(omega, mu);
-  const double we = std::abs(encounter_frequency(omega, mu));
+Eigen::Matrix<std::complex<double>, 6, 6> LinearModel::impedance(double we) const {
+  SEAWAY_CHECK(db_ != nullptr, "LinearModel::impedance needs a database");
+  we = std::abs(we);
   const Radiation r = radiation_at(*db_, we, U_, opts_.interpolation);
   const Matrix6d& M = panel_.mass();
   const Matrix6d& C = panel_.stiffness();
@@ -93,7 +95,12 @@ Vector6c LinearModel::response(double omega, double mu) const {
     H(a, 4) += U_ * manoeuvring_(a, 2);
     H(a, 5) -= U_ * manoeuvring_(a, 1);
   }
-  return H.fullPivLu().solve(excitation(omega, mu));
+  return H;
+}
+
+Vector6c LinearModel::response(double omega, double mu) const {
+  if (!db_) return panel_.response(omega, mu);
+  return impedance(encounter_frequency(omega, mu)).fullPivLu().solve(excitation(omega, mu));
 }
 
 buoyancy::RaoTable linear_model_table(const buoyancy::Hull& hull, const Database* db,
@@ -112,6 +119,63 @@ buoyancy::RaoTable linear_model_table(const buoyancy::Hull& hull, const Database
       },
       db ? "linear model (" + std::string(method_name(db->method)) + ")" : "linear model",
       parallel);
+}
+
+}  // namespace seaway::hydro
+
+namespace seaway::hydro {
+
+LinearResponder::LinearResponder(const buoyancy::Hull& hull, const Database& db,
+                                 const std::vector<double>& speeds, const std::vector<double>& mus,
+                                 const std::vector<double>& omegas, const LinearModelOptions& opts,
+                                 bool parallel)
+    : speeds_(speeds), models_(speeds.size()) {
+  SEAWAY_CHECK(!speeds.empty() && std::is_sorted(speeds.begin(), speeds.end()),
+               "LinearResponder: speeds must be ascending and not empty");
+  LinearModelOptions o = opts;
+  o.interpolation.hold_speed = true;
+  o.interpolation.frequency_tail = true;
+  // the models are built on the table's threads (one per speed) and kept
+  std::mutex mu_models;
+  excitation_ = buoyancy::tabulate_responses(
+      speeds, mus, omegas,
+      [&](double U) {
+        auto model = std::make_shared<const LinearModel>(hull, &db, U, o);
+        {
+          const std::lock_guard<std::mutex> lock(mu_models);
+          const auto at = std::find(speeds_.begin(), speeds_.end(), U) - speeds_.begin();
+          models_[static_cast<std::size_t>(at)] = model;
+        }
+        return [model](double w, double m) { return model->excitation(w, m); };
+      },
+      "excitation (" + std::string(method_name(db.method)) + ")", parallel,
+      {buoyancy::Dof::kSurge, buoyancy::Dof::kSway, buoyancy::Dof::kHeave, buoyancy::Dof::kRoll,
+       buoyancy::Dof::kPitch, buoyancy::Dof::kYaw});
+  label_ = "linear model (" + std::string(method_name(db.method)) + ")";
+}
+
+Vector6c LinearResponder::response(double U, double mu, double w, double k) const {
+  // the bracketing speeds and the weight of the upper one
+  std::size_t s = 0;
+  double t = 0.0;
+  if (speeds_.size() > 1 && U > speeds_.front()) {
+    if (U >= speeds_.back()) {
+      s = speeds_.size() - 2;
+      t = 1.0;
+    } else {
+      s = static_cast<std::size_t>(std::upper_bound(speeds_.begin(), speeds_.end(), U) -
+                                   speeds_.begin() - 1);
+      t = (U - speeds_[s]) / (speeds_[s + 1] - speeds_[s]);
+    }
+  }
+  const double Uc = std::clamp(U, speeds_.front(), speeds_.back());
+  const double we = w - k * Uc * std::cos(mu);
+  Eigen::Matrix<std::complex<double>, 6, 6> Z = models_[s]->impedance(we);
+  if (t > 0.0) Z = (1.0 - t) * Z + t * models_[s + 1]->impedance(we);
+  Vector6c F;
+  for (int d = 0; d < buoyancy::kDofCount; ++d)
+    F[d] = excitation_.at(static_cast<buoyancy::Dof>(d), Uc, mu, w);
+  return Z.fullPivLu().solve(F);
 }
 
 }  // namespace seaway::hydro

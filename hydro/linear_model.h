@@ -37,6 +37,9 @@ class LinearModel {
               const LinearModelOptions& opts = {});
 
   Vector6c response(double omega_rad_s, double mu_rad) const;
+  /// With a database: the impedance Z(ω_e) = −ω_e²(M + A) + iω_e B + C (plus the manoeuvring
+  /// residual's terms) at |ω_e|, so that response = Z⁻¹ excitation. Requires a database.
+  Eigen::Matrix<std::complex<double>, 6, 6> impedance(double omega_e_rad_s) const;
   /// F_FK + F_sc [N/m, N m/m].
   Vector6c excitation(double omega_rad_s, double mu_rad) const;
   double encounter_frequency(double omega_rad_s, double mu_rad) const;
@@ -69,5 +72,36 @@ buoyancy::RaoTable linear_model_table(const buoyancy::Hull& hull, const Database
                                       const std::vector<double>& mus_rad,
                                       const std::vector<double>& omegas_rad_s,
                                       const LinearModelOptions& opts = {}, bool parallel = true);
+
+}  // namespace seaway::hydro
+
+namespace seaway::hydro {
+
+/// The linear model's response at any speed and encounter angle, for the RAO ghost, without
+/// interpolating a response table across resonances. X = Z(ω_e, U)⁻¹ F(ω, μ, U), with:
+/// - Z the impedance of LinearModel at the two tabulated speeds around U, interpolated linearly
+///   in U at the exact encounter frequency. A(ω_e), B(ω_e) and the U-terms are smooth in U.
+/// - F the excitation, tabulated on speeds × μ × ω like the response table (smooth there).
+/// A response table interpolates X itself, whose roll resonance is a ridge in (U, μ, ω). For
+/// ship120 at 6.4 m/s near the following-sea caustic the ridge is about 2.5° wide in μ, and a
+/// table 15° apart steps over it (docs/hulls.md). With a database only.
+class LinearResponder {
+ public:
+  LinearResponder(const buoyancy::Hull& hull, const Database& db,
+                  const std::vector<double>& speeds_m_s, const std::vector<double>& mus_rad,
+                  const std::vector<double>& omegas_rad_s, const LinearModelOptions& opts = {},
+                  bool parallel = true);
+  /// Response at speed U (clamped to the tabulated speeds), encounter angle μ, wave frequency ω
+  /// and wave number k (the wave's own, at its depth).
+  Vector6c response(double speed_m_s, double mu_rad, double omega_rad_s, double k_rad_m) const;
+  const buoyancy::RaoTable& excitation_table() const { return excitation_; }
+  std::string label() const { return label_; }
+
+ private:
+  std::vector<double> speeds_;
+  std::vector<std::shared_ptr<const LinearModel>> models_;
+  buoyancy::RaoTable excitation_;
+  std::string label_;
+};
 
 }  // namespace seaway::hydro
