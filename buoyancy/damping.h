@@ -31,18 +31,23 @@ inline Eigen::Vector3d panel_pressure_drag(const PanelDragCoefficients& c, doubl
   return -area_m2 * (c.linear_pressure_pa_s_m * vn + 0.5 * rho * cd * std::abs(vn) * vn) * n;
 }
 
-inline void panel_drag(const PanelDragCoefficients& c, double rho, double cf, double area_m2,
-                       const Eigen::Vector3d& n, const Eigen::Vector3d& v_rel,
-                       Eigen::Vector3d& pressure_drag, Eigen::Vector3d& friction) {
-  const double vn = v_rel.dot(n);
-  pressure_drag = panel_pressure_drag(c, rho, area_m2, n, vn);
+/// The skin friction alone: F_f = −½ ρ C_F (1 + k) A |v_t| v_t, v_t = v_rel − (v_rel·n) n.
+inline void panel_friction(const PanelDragCoefficients& c, double rho, double cf, double area_m2,
+                           const Eigen::Vector3d& n, const Eigen::Vector3d& v_rel,
+                           Eigen::Vector3d& friction) {
   if (c.skin_friction && cf > 0.0) {
-    // F_f = −½ ρ C_F (1 + k) A |v_t| v_t
-    const Eigen::Vector3d vt = v_rel - vn * n;
+    const Eigen::Vector3d vt = v_rel - v_rel.dot(n) * n;
     friction = -0.5 * rho * cf * (1.0 + c.form_factor) * area_m2 * vt.norm() * vt;
   } else {
     friction.setZero();
   }
+}
+
+inline void panel_drag(const PanelDragCoefficients& c, double rho, double cf, double area_m2,
+                       const Eigen::Vector3d& n, const Eigen::Vector3d& v_rel,
+                       Eigen::Vector3d& pressure_drag, Eigen::Vector3d& friction) {
+  pressure_drag = panel_pressure_drag(c, rho, area_m2, n, v_rel.dot(n));
+  panel_friction(c, rho, cf, area_m2, n, v_rel, friction);
 }
 
 /// Hull damping wrench in body axes at G: τ = −B1 ν − diag(B2) |ν| ν, ν = (v_B, ω_B)

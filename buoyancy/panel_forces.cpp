@@ -254,9 +254,12 @@ PieceIntegrals integrate(const PanelModel& m, const PanelState& s, double rho, c
       // a piece of a planar triangle has the triangle's unit normal
       const V3& n = m.normal_B[pc.tri];
       V3 fp, ff;
-      panel_drag(hull.drag, rho, cf, g.A, n, vrel, fp, ff);
-      if (m.steady_pressure_drag)  // the pressure drag of the steady forward flow only
+      if (m.steady_pressure_drag) {  // the pressure drag of the steady forward flow only
         fp = panel_pressure_drag(hull.drag, rho, g.A, n, v_B.x() * n.x());
+        panel_friction(hull.drag, rho, cf, g.A, n, vrel, ff);
+      } else {
+        panel_drag(hull.drag, rho, cf, g.A, n, vrel, fp, ff);
+      }
       Fd += fp;
       Md += g.rc.cross(fp);
       Ff += ff;
