@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "ocean/angles.h"
+
 namespace seaway::net {
 
 Eigen::Matrix3d R_BD() { return Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal(); }
@@ -37,25 +39,14 @@ Eigen::Vector3d geodetic_to_ecef(const Geodetic& g) {
   return p;
 }
 
+// DIS ψ, θ, φ are the Z-Y-X Euler angles of R_ED (ocean/angles.h, one decomposition for all)
 Eigen::Matrix3d rotation_of(const DisEuler& e) {
-  return (Eigen::AngleAxisd(e.psi, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(e.theta, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(e.phi, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
+  return ocean::rotation_of(ocean::ZyxEuler{e.psi, e.theta, e.phi});
 }
 
 DisEuler euler_of(const Eigen::Matrix3d& R) {
-  // R = Rz(ψ)Ry(θ)Rx(φ): R(2,0) = −sin θ, R(1,0)/R(0,0) = tan ψ, R(2,1)/R(2,2) = tan φ.
-  DisEuler e;
-  e.theta = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  if (std::abs(R(2, 0)) > 1.0 - 1e-12) {  // gimbal lock: put it all in ψ
-    e.phi = 0.0;
-    e.psi = std::atan2(-R(0, 1), R(1, 1));
-  } else {
-    e.psi = std::atan2(R(1, 0), R(0, 0));
-    e.phi = std::atan2(R(2, 1), R(2, 2));
-  }
-  return e;
+  const ocean::ZyxEuler z = ocean::zyx_euler_of(R);
+  return {z.yaw_rad, z.pitch_rad, z.roll_rad};
 }
 
 double rotation_angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {

@@ -55,6 +55,32 @@ inline double compass_of(double east, double north) { return wrap_two_pi(std::at
 /// in (−π, π] [rad] (e.g. a body's yaw in a carriage's axes).
 inline double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
+/// Z-Y-X (yaw, pitch, roll) Euler angles of R = Rz(yaw) Ry(pitch) Rx(roll), the one decomposition
+/// every attitude in seaway uses (attitude_of below; DIS orientation in net/geodesy.h):
+/// pitch = asin(−R₃₁) (clamped), roll = atan2(R₃₂, R₃₃), yaw = atan2(R₂₁, R₁₁); at gimbal lock
+/// (|R₃₁| = 1 to 1e-12) roll = 0 and the whole rotation about z goes into yaw = atan2(−R₁₂, R₂₂).
+struct ZyxEuler {
+  double yaw_rad = 0.0, pitch_rad = 0.0, roll_rad = 0.0;
+};
+inline ZyxEuler zyx_euler_of(const Eigen::Matrix3d& R) {
+  ZyxEuler e;
+  e.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  if (std::abs(R(2, 0)) > 1.0 - 1e-12) {
+    e.roll_rad = 0.0;
+    e.yaw_rad = std::atan2(-R(0, 1), R(1, 1));
+  } else {
+    e.yaw_rad = std::atan2(R(1, 0), R(0, 0));
+    e.roll_rad = std::atan2(R(2, 1), R(2, 2));
+  }
+  return e;
+}
+inline Eigen::Matrix3d rotation_of(const ZyxEuler& e) {
+  return (Eigen::AngleAxisd(e.yaw_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(e.pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(e.roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
 /// Roll, pitch and compass heading of a body (ranges in the header comment).
 struct Attitude {
   double roll_rad = 0.0;     ///< about body x, starboard down > 0, (−π, π]
@@ -65,19 +91,17 @@ struct Attitude {
 /// Attitude of R_WB = Rz(π/2 − ψ) Ry(pitch) Rx(roll): roll = atan2(R₃₂, R₃₃),
 /// pitch = asin(−R₃₁) (clamped against rounding), ψ from the first column.
 inline Attitude attitude_of(const Eigen::Matrix3d& R_WB) {
+  const ZyxEuler e = zyx_euler_of(R_WB);
   Attitude a;
-  a.roll_rad = std::atan2(R_WB(2, 1), R_WB(2, 2));
-  a.pitch_rad = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
+  a.roll_rad = e.roll_rad;
+  a.pitch_rad = e.pitch_rad;
   a.heading_rad = compass_heading_of(R_WB);
   return a;
 }
 
 /// The rotation of an attitude: Rz(π/2 − ψ) Ry(pitch) Rx(roll) (inverse of attitude_of).
 inline Eigen::Matrix3d rotation_of(const Attitude& a) {
-  return (Eigen::AngleAxisd(compass_to_yaw(a.heading_rad), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(a.pitch_rad, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(a.roll_rad, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
+  return rotation_of(ZyxEuler{compass_to_yaw(a.heading_rad), a.pitch_rad, a.roll_rad});
 }
 
 }  // namespace seaway::ocean

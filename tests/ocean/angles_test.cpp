@@ -116,5 +116,29 @@ TEST(Angles, RoundTrip) {
       }
 }
 
+TEST(Angles, ZyxEulerRoundTripAndGimbalLock) {
+  for (double yaw : {-3.0, -0.4, 0.0, 1.0, 3.1})
+    for (double pitch : {-1.5, -0.3, 0.0, 0.8, 1.5})
+      for (double roll : {-2.5, 0.0, 0.2, 3.0}) {
+        const Eigen::Matrix3d R = Rz(yaw) * Ry(pitch) * Rx(roll);
+        EXPECT_TRUE((rotation_of(ZyxEuler{yaw, pitch, roll}) - R).norm() < 1e-14);
+        const ZyxEuler e = zyx_euler_of(R);
+        EXPECT_NEAR(e.yaw_rad, yaw, 1e-10);
+        EXPECT_NEAR(e.pitch_rad, pitch, 1e-10);
+        EXPECT_NEAR(e.roll_rad, roll, 1e-10);
+      }
+  // straight up: roll and yaw are the same axis; all of it goes into yaw, and the rotation
+  // comes back
+  const Eigen::Matrix3d up = Rz(0.3) * Ry(0.5 * kPi) * Rx(0.2);
+  const ZyxEuler e = zyx_euler_of(up);
+  EXPECT_EQ(e.roll_rad, 0.0);
+  EXPECT_NEAR(e.pitch_rad, 0.5 * kPi, 1e-7);
+  EXPECT_LT((rotation_of(e) - up).norm(), 1e-6);
+  // attitude_of shares it: roll and pitch are the Z-Y-X ones of R_WB
+  const Eigen::Matrix3d R = Rz(1.1) * Ry(-0.2) * Rx(0.4);
+  EXPECT_EQ(attitude_of(R).roll_rad, zyx_euler_of(R).roll_rad);
+  EXPECT_EQ(attitude_of(R).pitch_rad, zyx_euler_of(R).pitch_rad);
+}
+
 }  // namespace
 }  // namespace seaway::ocean
