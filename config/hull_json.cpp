@@ -19,6 +19,12 @@ using V3 = Eigen::Vector3d;
 
 namespace {
 
+// why a path named in a hull file is not a readable file: a directory, or nothing there
+std::string not_a_file(const std::filesystem::path& p) {
+  return std::filesystem::is_directory(p) ? p.string() + " is a directory, not a file"
+                                          : "no such file " + p.string();
+}
+
 V3 vec3(const ObjectReader& r, const std::string& key) {
   const auto& a = r.array(key);
   if (a.size() != 3) r.fail(key, "expected an array of 3 numbers");
@@ -140,8 +146,7 @@ TriMesh read_geometry(const nlohmann::json& j, const std::string& where,
     const double scale = positive(r, "scale", 1.0);
     const V3 off = r.has("offset_m") ? vec3(r, "offset_m") : V3::Zero();
     r.finish();
-    if (!std::filesystem::is_regular_file(p))
-      throw Error(where + ": mesh: no such file " + p.string());
+    if (!std::filesystem::is_regular_file(p)) throw Error(where + ": mesh: " + not_a_file(p));
     try {
       m = load_mesh_file(p);
     } catch (const Error& e) {
@@ -235,7 +240,7 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
   if (r.has("visual_mesh")) {
     std::filesystem::path p = r.string("visual_mesh");
     if (p.is_relative()) p = base_dir / p;
-    if (!std::filesystem::is_regular_file(p)) r.fail("visual_mesh", "no such file " + p.string());
+    if (!std::filesystem::is_regular_file(p)) r.fail("visual_mesh", not_a_file(p));
     h.visual_mesh_file = p.string();
   }
   h.water_density_kg_m3 = positive(r, "water_density_kg_m3", ocean::kSeaWaterDensity);
@@ -411,7 +416,7 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
       } else {
         std::filesystem::path p = d.string(key);
         if (p.is_relative()) p = base_dir / p;
-        if (!std::filesystem::is_regular_file(p)) d.fail(key, "no such file " + p.string());
+        if (!std::filesystem::is_regular_file(p)) d.fail(key, not_a_file(p));
         hs.file = p.string();
       }
     }

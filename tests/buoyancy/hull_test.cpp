@@ -117,6 +117,14 @@ TEST(Hull, BadFilesGiveOneClearLine) {
             "float_at_draft_m: must lie between the keel and the deck (0.000000 to 3.000000 m)");
   EXPECT_EQ(load_error("{" + box + R"(, "mass_kg": 10, "actuators": [{"type": "sail"}]})"),
             "actuators[0]: type: unknown actuator type 'sail' (propeller, rudder)");
+  // a directory where a file is named: said so, not "no such file"
+  const std::string mesh_dir = load_error(R"({"geometry": {"mesh": "."}, "mass_kg": 1})");
+  EXPECT_EQ(mesh_dir.rfind("geometry: mesh: ", 0), 0u) << mesh_dir;
+  EXPECT_NE(mesh_dir.find(" is a directory, not a file"), std::string::npos) << mesh_dir;
+  const std::string db_dir =
+      load_error("{" + box + R"(, "mass_kg": 10, "hydrodynamics": {"capytaine": "."}})");
+  EXPECT_EQ(db_dir.rfind("hydrodynamics: capytaine: ", 0), 0u) << db_dir;
+  EXPECT_NE(db_dir.find(" is a directory, not a file"), std::string::npos) << db_dir;
 }
 
 TEST(Hull, OpenMeshFileIsRejectedNamingTheHull) {
