@@ -153,15 +153,20 @@ void HullArt::instances(int h, const HullPose& p, const HullPalette& c,
 
 // --- RaoShip ---------------------------------------------------------------------------------
 
+LinearGhostGrid linear_ghost_grid(const buoyancy::Hull& hull, double g) {
+  // speeds up to Fn 0.35, waves from 0.25 L to 20 L
+  const double L = hull.extent_m().x(), u_max = 0.35 * std::sqrt(g * L);
+  const double w_lo = std::sqrt(g * 2.0 * M_PI / (20.0 * L));
+  const double w_hi = std::sqrt(g * 2.0 * M_PI / (0.25 * L));
+  return {linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13), linspace(w_lo, w_hi, 30)};
+}
+
 RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel model,
                  bool parallel_build)
     : hull_(hull), model_(model), rest_(rest_pose(hull, rho, g)) {
   const Eigen::Vector3d ext = hull.extent_m();
   if (model == RaoModel::kLinear) {
-    // the hull's own panel forces linearised: speeds up to Fn 0.35, waves from 0.25 L to 20 L
-    const double L = ext.x(), u_max = 0.35 * std::sqrt(g * L);
-    const double w_lo = std::sqrt(g * 2.0 * M_PI / (20.0 * L));
-    const double w_hi = std::sqrt(g * 2.0 * M_PI / (0.25 * L));
+    const LinearGhostGrid grid = linear_ghost_grid(hull, g);
     hydro::LinearModelOptions lo;
     lo.panel.density_kg_m3 = rho;
     lo.panel.gravity_m_s2 = g;
@@ -174,13 +179,11 @@ RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel mode
       // the responder keeps its models, which keep a pointer to the database: hold it too
       db_ = db;
       responder_ = std::make_shared<const hydro::LinearResponder>(
-          hull, *db, linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13), linspace(w_lo, w_hi, 30), lo,
-          parallel_build);
+          hull, *db, grid.speeds_m_s, grid.mus_rad, grid.omegas_rad_s, lo, parallel_build);
       return;
     }
-    table_ =
-        hydro::linear_model_table(hull, nullptr, linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13),
-                                  linspace(w_lo, w_hi, 30), lo, parallel_build);
+    table_ = hydro::linear_model_table(hull, nullptr, grid.speeds_m_s, grid.mus_rad,
+                                       grid.omegas_rad_s, lo, parallel_build);
     return;
   }
   // closed-form heave and pitch RAOs (L, B of the mesh, T the equilibrium draft,
@@ -237,9 +240,8 @@ buoyancy::RaoMotion RaoShip::motion(const Eigen::Vector2d& xy, double heading_ra
   buoyancy::RaoMotion m;
   for (std::size_t i = 0; i < comps.size(); ++i) {
     const auto& c = comps[i];
-    const double psi = c.kx() * xy.x() + c.ky() * xy.y() - c.omega_rad_s * t + c.phase_rad;
-    const std::complex<double> e = std::polar(c.amplitude_m, -psi);  // a e^{−iψ}, as RaoVessel
-    for (int d : {2, 3, 4}) m.x[d] += (cache_[i][d] * e).real();     // heave, roll, pitch
+    const std::complex<double> e = buoyancy::wave_factor(c, xy.x(), xy.y(), t);
+    for (int d : {2, 3, 4}) m.x[d] += (cache_[i][d] * e).real();  // heave, roll, pitch
   }
   return m;
 }

@@ -108,6 +108,13 @@ enum class RaoModel {
   kLinear,
 };
 
+/// The grid of the kLinear ghost's table (the excitation with a database, else the response):
+/// 4 speeds 0–0.35 √(gL), 13 encounter angles 0–π, 30 wave frequencies for λ 0.25–20 L.
+struct LinearGhostGrid {
+  std::vector<double> speeds_m_s, mus_rad, omegas_rad_s;
+};
+LinearGhostGrid linear_ghost_grid(const buoyancy::Hull& hull, double g);
+
 /// A hull's kinematic RAO vessel. Throws seaway::Error when the model cannot be built.
 class RaoShip {
  public:
@@ -127,6 +134,8 @@ class RaoShip {
   /// The same pose for a given motion m (e.g. a blend of two models' motions).
   HullPose pose(const buoyancy::RaoMotion& m, const Eigen::Vector2d& xy, double heading_rad) const;
   const RestPose& rest() const { return rest_; }
+  /// kLinear with a database: the per-component responses' source (else null).
+  const hydro::LinearResponder* responder() const { return responder_.get(); }
 
  private:
   const buoyancy::Hull& hull_;

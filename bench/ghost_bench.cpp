@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apps/vessel_art.h"
+#include "bench/ship120_fixture.h"
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
 #include "hydro/database_loader.h"
@@ -35,18 +36,8 @@ const ocean::WaveField& sea() {
   return f;
 }
 
-const buoyancy::Hull& ship() {
-  static const buoyancy::Hull h = config::load_hull("ship120");
-  return h;
-}
-
-std::shared_ptr<const hydro::Database> database() {
-  static const std::shared_ptr<const hydro::Database> db = [] {
-    auto d = config::load_hydrodynamics(ship());
-    return d ? std::make_shared<const hydro::Database>(std::move(*d)) : nullptr;
-  }();
-  return db;
-}
+const buoyancy::Hull& ship() { return bench::ship120(); }
+std::shared_ptr<const hydro::Database> database() { return bench::ship120_database(); }
 
 // the ghost with the database (LinearResponder)
 apps::RaoShip& responder_ghost() {
@@ -63,17 +54,9 @@ apps::RaoShip& responder_ghost() {
 // the same linear model as a response table (what the ghost interpolated before)
 const buoyancy::RaoVessel& table_ghost() {
   static const buoyancy::RaoTable table = [] {
-    const double L = ship().extent_m().x(), g = 9.81, u_max = 0.35 * std::sqrt(g * L);
-    auto lin = [](double a, double b, int n) {
-      std::vector<double> v;
-      for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
-      return v;
-    };
-    hydro::LinearModelOptions lo;
-    return hydro::linear_model_table(
-        ship(), database().get(), lin(0.0, u_max, 4), lin(0.0, M_PI, 13),
-        lin(std::sqrt(g * 2 * M_PI / (20 * L)), std::sqrt(g * 2 * M_PI / (0.25 * L)), 30), lo,
-        false);
+    const apps::LinearGhostGrid grid = apps::linear_ghost_grid(ship(), 9.81);
+    return hydro::linear_model_table(ship(), database().get(), grid.speeds_m_s, grid.mus_rad,
+                                     grid.omegas_rad_s, hydro::LinearModelOptions{}, false);
   }();
   static const buoyancy::RaoVessel v(table, sea());
   return v;

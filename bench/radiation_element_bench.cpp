@@ -9,10 +9,10 @@
 #include <cmath>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "engine/hydro_forces.h"
 #include "hydro/radiation_kernel.h"
 #include "hydro/strip_theory.h"
-#include "config/hull_json.h"
 
 namespace {
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "bench/ship120_fixture.h"
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
@@ -37,19 +38,8 @@ std::shared_ptr<const ocean::WaveField> sea() {
   return f;
 }
 
-// ship120 as bundled: strip theory at its settings plus the manoeuvring residual (docs/hulls.md)
-const buoyancy::Hull& ship() {
-  static const buoyancy::Hull h = config::load_hull("ship120");
-  return h;
-}
-
-std::shared_ptr<const hydro::Database> database() {
-  static const std::shared_ptr<const hydro::Database> db = [] {
-    auto d = config::load_hydrodynamics(ship());
-    return d ? std::make_shared<const hydro::Database>(std::move(*d)) : nullptr;
-  }();
-  return db;
-}
+const buoyancy::Hull& ship() { return bench::ship120(); }
+std::shared_ptr<const hydro::Database> database() { return bench::ship120_database(); }
 
 // range(0): 1 with the database, 0 without
 void Ship120Database(benchmark::State& st) {

@@ -14,8 +14,7 @@ RaoMotion RaoVessel::motion(double x, double y, double heading, double speed, do
   bool present[kDofCount];
   for (int d = 0; d < kDofCount; ++d) present[d] = table_.has(static_cast<Dof>(d));
   for (const auto& c : field_.components()) {
-    const double psi = c.kx() * x + c.ky() * y - c.omega_rad_s * t + c.phase_rad;
-    const std::complex<double> e = std::polar(c.amplitude_m, -psi);  // a e^{−iψ}
+    const std::complex<double> e = wave_factor(c, x, y, t);
     const double mu = encounter_angle(heading, c.direction_rad);
     for (int d = 0; d < kDofCount; ++d) {
       if (!present[d]) continue;

@@ -8,6 +8,7 @@
 // physics hull. Linear: valid where the RAOs are, small motions, no memory effects beyond
 // the RAO's.
 #include <array>
+#include <complex>
 #include <functional>
 #include <string>
 
@@ -25,6 +26,13 @@ struct RaoMotion {
   double roll() const { return x[3]; }
   double pitch() const { return x[4]; }
 };
+
+/// a e^{−iψ} of one wave component at world (x, y) and time t, ψ = k·x − ωt + phase: the factor
+/// its response X (a lead over the wave at the point) is multiplied by, Re{X a e^{−iψ}}.
+inline std::complex<double> wave_factor(const ocean::WaveComponent& c, double x, double y,
+                                        double t) {
+  return std::polar(c.amplitude_m, -(c.kx() * x + c.ky() * y - c.omega_rad_s * t + c.phase_rad));
+}
 
 class RaoVessel {
  public:

@@ -98,6 +98,17 @@ std::size_t mapped_bytes() {
   }
 }
 
+// Appends everything fd gives until end of file (or an error) to out.
+void read_all(int fd, std::string& out) {
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t r = ::read(fd, buf, sizeof buf);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    out.append(buf, static_cast<std::size_t>(r));
+  }
+}
+
 }  // namespace
 
 std::string last_line(const std::string& d, std::size_t max_chars) {
@@ -141,13 +152,7 @@ IsolatedOutcome run_isolated(const std::function<std::string()>& work,
   }
   ::close(fds[1]);
   std::string bytes;
-  char buf[1 << 16];
-  for (;;) {
-    const ssize_t r = ::read(fds[0], buf, sizeof buf);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    bytes.append(buf, static_cast<std::size_t>(r));
-  }
+  read_all(fds[0], bytes);
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -157,14 +162,7 @@ IsolatedOutcome run_isolated(const std::function<std::string()>& work,
   if (err_fd >= 0) {
     const off_t size = ::lseek(err_fd, 0, SEEK_END);
     const off_t keep = 1 << 16, from = size > keep ? size - keep : 0;
-    if (size > 0 && ::lseek(err_fd, from, SEEK_SET) == from) {
-      for (;;) {
-        const ssize_t r = ::read(err_fd, buf, sizeof buf);
-        if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) break;
-        out.diagnostics.append(buf, static_cast<std::size_t>(r));
-      }
-    }
+    if (size > 0 && ::lseek(err_fd, from, SEEK_SET) == from) read_all(err_fd, out.diagnostics);
     ::close(err_fd);
   }
   if (WIFSIGNALED(status)) {

@@ -47,8 +47,6 @@ bool in_process() {
 
 // Both importers on one file, each in a child: each must end in a database or a seaway::Error.
 void read_both(const std::string& path, std::size_t size) {
-  using seaway::config::read_isolated;
-  const auto limits = seaway::config::reader_limits(path);
   if (in_process()) {
     try {
       (void)seaway::config::read_capytaine(path);
@@ -64,13 +62,9 @@ void read_both(const std::string& path, std::size_t size) {
     std::string diagnostics;
     try {
       if (which == 0)
-        (void)read_isolated(
-            path, "libnetcdf", "Capytaine NetCDF",
-            [&] { return seaway::config::read_capytaine(path); }, limits, &diagnostics);
+        (void)seaway::config::read_capytaine_isolated(path, &diagnostics);
       else
-        (void)read_isolated(
-            path, "libhdf5", "BEMIO HDF5", [&] { return seaway::config::read_bemio(path); }, limits,
-            &diagnostics);
+        (void)seaway::config::read_bemio_isolated(path, 1, &diagnostics);
     } catch (const seaway::Error&) {
     }
     report_child(diagnostics, size);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 
+#include "buoyancy/encounter.h"
 #include "buoyancy/rao_vessel.h"
 #include "core/error.h"
 #include "hydro/radiation_kernel.h"
@@ -169,7 +170,7 @@ Vector6c LinearResponder::response(double U, double mu, double w, double k) cons
     }
   }
   const double Uc = std::clamp(U, speeds_.front(), speeds_.back());
-  const double we = w - k * Uc * std::cos(mu);
+  const double we = buoyancy::encounter_frequency(w, k, Uc, mu);
   Eigen::Matrix<std::complex<double>, 6, 6> Z = models_[s]->impedance(we);
   if (t > 0.0) Z = (1.0 - t) * Z + t * models_[s + 1]->impedance(we);
   Vector6c F;

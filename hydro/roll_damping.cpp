@@ -170,8 +170,8 @@ RollDampingComponents ikeda_roll_damping(const RollDampingInput& in, double w, d
     be0 += 4.0 / (3.0 * kPi) * in.rho * ds * ds * ds * ds * w * phi_a *
            eddy_coefficient(H0, sigma, ds, in.og_m) * st.width_m;
   }
-  const double k = U > 0.0 ? 0.04 * w * L / U : INFINITY;
-  c.eddy = std::isinf(k) ? be0 : be0 * k * k / (1.0 + k * k);
+  const double k = U > 0.0 ? 0.04 * w * L / U : 0.0;  // 0.04 K, K = ωL/U
+  c.eddy = U > 0.0 ? be0 * k * k / (1.0 + k * k) : be0;
   return c;
 }
 

@@ -4,7 +4,9 @@
 #include <cstring>
 #include <system_error>
 
+#include "config/hydro/bemio.h"
 #include "config/hydro/cache.h"
+#include "config/hydro/capytaine.h"
 #include "core/error.h"
 
 namespace seaway::config {
@@ -60,6 +62,20 @@ hydro::Database read_isolated(const std::filesystem::path& file, const std::stri
   }
   throw Error(where + ": the reader process stopped (exit status " + std::to_string(r.exit_status) +
               ") without a result" + hint);
+}
+
+hydro::Database read_capytaine_isolated(const std::filesystem::path& file,
+                                        std::string* diagnostics) {
+  return read_isolated(
+      file, "libnetcdf", "Capytaine NetCDF", [&] { return read_capytaine(file); },
+      reader_limits(file), diagnostics);
+}
+
+hydro::Database read_bemio_isolated(const std::filesystem::path& file, int body,
+                                    std::string* diagnostics) {
+  return read_isolated(
+      file, "libhdf5", "BEMIO HDF5", [&] { return read_bemio(file, body); }, reader_limits(file),
+      diagnostics);
 }
 
 }  // namespace seaway::config

@@ -30,4 +30,11 @@ hydro::Database read_isolated(const std::filesystem::path& file, const std::stri
 /// limit its allocation fails at once and the read ends in the importer's error (0.13 s).
 core::IsolationLimits reader_limits(const std::filesystem::path& file);
 
+/// The loader's readers of the two binary formats: read_capytaine / read_bemio through
+/// read_isolated under reader_limits(file).
+hydro::Database read_capytaine_isolated(const std::filesystem::path& file,
+                                        std::string* diagnostics = nullptr);
+hydro::Database read_bemio_isolated(const std::filesystem::path& file, int body = 1,
+                                    std::string* diagnostics = nullptr);
+
 }  // namespace seaway::config

@@ -4,9 +4,7 @@
 #include <cstdio>
 
 #include "buoyancy/hydrostatics.h"
-#include "config/hydro/bemio.h"
 #include "config/hydro/cache.h"
-#include "config/hydro/capytaine.h"
 #include "config/hydro/isolated_read.h"
 #include "config/hydro/wamit.h"
 #include "core/error.h"
@@ -122,16 +120,11 @@ std::optional<hydro::Database> load_hydrodynamics(
         db = read_wamit(hs.file, o);
         break;
       }
-      case K::kCapytaine:
-        // in a child process: libnetcdf/libhdf5 can crash on a corrupted file
-        db = read_isolated(
-            hs.file, "libnetcdf", "Capytaine NetCDF", [&] { return read_capytaine(hs.file); },
-            reader_limits(hs.file));
+      case K::kCapytaine:  // in a child process: libnetcdf/libhdf5 can crash on a corrupted file
+        db = read_capytaine_isolated(hs.file);
         break;
       case K::kBemio:
-        db = read_isolated(
-            hs.file, "libhdf5", "BEMIO HDF5", [&] { return read_bemio(hs.file, hs.body); },
-            reader_limits(hs.file));
+        db = read_bemio_isolated(hs.file, hs.body);
         break;
       case K::kStripTheory: {
         // computed about G in body axes already: no reference-point transform

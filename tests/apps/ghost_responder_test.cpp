@@ -2,10 +2,10 @@
 // The RAO ghost of a hull with a hydrodynamic database (apps/vessel_art.h RaoShip, kLinear):
 // each wave component's response comes from hydro::LinearResponder and is cached while speed
 // and heading stay put. Checked: the ghost's motion is the superposition Σ Re{X_i a_i e^{−iψ_i}}
-// of the responder's responses; after a turn or a speed change it is exactly what a fresh
-// ghost gives there (the cache follows); within the cache's tolerance (0.05°, 0.01 m/s) it
-// keeps the cached responses. Wigley III on strip theory (the database loader installed as the
-// CLI does) in a short-crested sea.
+// of its responder's responses at the speed and heading asked for; after a turn or a speed change
+// it is exactly what a fresh ghost gives there (the cache follows); within the cache's tolerance
+// (0.05°, 0.01 m/s) it keeps the cached responses. Wigley III on strip theory (the database loader
+// installed as the CLI does) in a short-crested sea.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,30 +52,17 @@ TEST(GhostResponder, MotionIsTheSuperpositionAndTheCacheFollowsTurnsAndSpeed) {
   const Eigen::Vector2d xy(3.0, -2.0);
   const double t = 7.3;
 
-  // the superposition, from a responder built on the ghost's own grid
-  const auto db = hydro::load_database(hull);
-  ASSERT_TRUE(db);
-  const Eigen::Vector3d ext = hull.extent_m();
-  const double L = ext.x(), g = 9.81, u_max = 0.35 * std::sqrt(g * L);
-  auto lin = [](double a, double b, int n) {
-    std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
-    return v;
-  };
-  hydro::LinearModelOptions lo;
-  lo.panel.density_kg_m3 = 1000.0;
-  lo.panel.gravity_m_s2 = g;
-  const hydro::LinearResponder r(
-      hull, *db, lin(0.0, u_max, 4), lin(0.0, M_PI, 13),
-      lin(std::sqrt(g * 2 * M_PI / (20 * L)), std::sqrt(g * 2 * M_PI / (0.25 * L)), 30), lo, false);
+  // the superposition of the ghost's own responder's responses
+  const hydro::LinearResponder* responder = ghost.responder();
+  ASSERT_NE(responder, nullptr);  // wigley3 has a database: the ghost uses the responder
+  const hydro::LinearResponder& r = *responder;
   auto expected = [&](double heading, double U) {
     buoyancy::RaoMotion m;
     for (const auto& c : field.components()) {
       const buoyancy::Vector6c X =
           r.response(U, buoyancy::encounter_angle(heading, c.direction_rad), c.omega_rad_s,
                      std::hypot(c.kx(), c.ky()));
-      const double psi = c.kx() * xy.x() + c.ky() * xy.y() - c.omega_rad_s * t + c.phase_rad;
-      const std::complex<double> e = std::polar(c.amplitude_m, -psi);
+      const std::complex<double> e = buoyancy::wave_factor(c, xy.x(), xy.y(), t);
       for (int d : {2, 3, 4}) m.x[d] += (X[d] * e).real();
     }
     return m;
