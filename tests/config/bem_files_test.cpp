@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 
@@ -284,6 +285,16 @@ TEST(IsolatedRead, ALibraryCrashSaysWhatDiedAndItsLastWords) {
               (dir / "c.nc").string() +
                   ": libnetcdf crashed reading it (Aborted: free(): invalid pointer); the file "
                   "is corrupted or not a Capytaine NetCDF file");
+  }
+  try {  // Ctrl-C reaching the reader: interrupted, not "crashed"
+    read_isolated(dir / "c.nc", "libnetcdf", "Capytaine NetCDF", []() -> hydro::Database {
+      std::raise(SIGINT);
+      return {};
+    });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "c.nc").string() + ": reading it was interrupted (Interrupt)");
   }
   try {  // the memory limit
     core::IsolationLimits l;
