@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "buoyancy/damping.h"
+#include "buoyancy/piece_kernel.h"
 #include "core/error.h"
 
 namespace seaway::buoyancy {
@@ -23,6 +24,22 @@ PanelModel::PanelModel(const Hull& h) : hull(&h) {
     centroid_B.push_back((vertices_B[t[0]] + vertices_B[t[1]] + vertices_B[t[2]]) / 3.0);
   }
   waterline_length_m = std::max(h.extent_m().x(), 1e-3);
+  const std::size_t nt = triangles.size();
+  triangle_stride = (nt + 3) / 4 * 4;
+  triangle_rows.assign(std::size_t(detail::kTriangleRows) * triangle_stride, 0.0);
+  auto row = [&](int r, std::size_t t) -> double& {
+    return triangle_rows[r * triangle_stride + t];
+  };
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (int v = 0; v < 3; ++v)
+      for (int c = 0; c < 3; ++c) row(detail::kQ0x + 3 * v + c, t) = vertices_B[triangles[t][v]][c];
+    for (int c = 0; c < 3; ++c) {
+      row(detail::kAnx + c, t) = area_normal_B[t][c];
+      row(detail::kRcx + c, t) = centroid_B[t][c];
+      row(detail::kNx + c, t) = normal_B[t][c];
+    }
+    row(detail::kArea, t) = area_m2[t];
+  }
 }
 
 PanelState::PanelState(const PanelModel& m) {
@@ -31,12 +48,16 @@ PanelState::PanelState(const PanelModel& m) {
     v->resize(nv);
   u.resize(nv);
   u_B.resize(nv);
-  r_W.resize(nv);
   wet.resize(nv);
   maybe.resize(nv);
   order.resize(nv);
-  pieces.resize(2 * m.triangles.size());
-  clipped.resize(2 * m.triangles.size());
+  eta_max.resize(nv);
+  for (auto* v : {&last.eta_unramped, &last.x, &last.y}) v->resize(nv);
+  triangle_state.assign(std::size_t(detail::kStateRows) * m.triangle_stride, 0.0);
+  // a triangle is clipped into at most 2 pieces
+  clipped_stride = (2 * m.triangles.size() + 3) / 4 * 4;
+  clipped_rows.assign(std::size_t(detail::kTriangleRows) * clipped_stride, 0.0);
+  clipped_state.assign(std::size_t(detail::kStateRows) * clipped_stride, 0.0);
 }
 
 void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& field, double t,
@@ -44,233 +65,265 @@ void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& fi
   s.field = &field;
   s.integrals_fresh = false;
   const std::size_t nv = m.vertices_B.size();
-  for (std::size_t i = 0; i < nv; ++i) {
-    s.r_W[i] = pose.R_WB * m.vertices_B[i];
-    const V3 w = s.r_W[i] + pose.p_WB;
-    s.x[i] = w.x();
-    s.y[i] = w.y();
-    s.z[i] = w.z();
+  // raw pointers: the flag stores below would otherwise make the compiler reload every
+  // vector's data pointer (a char store may alias anything)
+  double *X = s.x.data(), *Y = s.y.data(), *Z = s.z.data();
+  double *eta = s.eta.data(), *depth = s.depth.data(), *emax = s.eta_max.data();
+  std::uint8_t *maybe = s.maybe.data(), *wet = s.wet.data();
+  std::uint32_t* order = s.order.data();
+  {
+    const Eigen::Matrix3d& R = pose.R_WB;
+    const V3& o = pose.p_WB;
+    for (std::size_t i = 0; i < nv; ++i) {
+      const V3 w = R * m.vertices_B[i] + o;
+      X[i] = w.x();
+      Y[i] = w.y();
+      Z[i] = w.z();
+    }
   }
   const double rho = field.options().density_kg_m3, g = field.options().gravity_m_s2;
   const bool incident = opts.pressure == PressureModel::kIncident;
   const bool need_u = opts.panel_drag;
   const bool sub = incident || need_u;
-  // A vertex can be wet only if one of its triangles reaches below the highest crest: η ≤ r Σa
-  // (padded for the float kernel's rounding). Those vertices get η, pressure and velocity in
-  // the one query, the others η only; the query's points are ordered "can be wet" first.
+  // A vertex can be wet only if one of its triangles reaches below the surface, so below a
+  // bound on η at its vertices: the highest crest r Σa, or, from the last sample of the same
+  // sea, η there moved by at most r (Σak |Δx| + Σaω |Δt|) (WaveField::max_slope). Both are
+  // padded for the float kernel's error (≤ 1e-6 Σa, once in each sample). The vertices of
+  // triangles that can be wet get η, pressure and velocity in the one query, ordered first;
+  // the others are dry for certain and need nothing.
+  const double r = field.ramp(t), suma = field.max_crest_m();
   std::size_t nm = 0;
+  ocean::KinematicsBatch q;
   if (sub) {
-    const double cap = field.ramp(t) * field.max_crest_m() * (1.0 + 1e-4) + 1e-6;
-    std::fill(s.maybe.begin(), s.maybe.end(), std::uint8_t{0});
+    const double cap = r * suma * (1.0 + 1e-4) + 1e-6;
+    const auto& last = s.last;
+    if (last.valid && last.field_serial == field.serial() &&
+        field.options().gerstner_steepness == 0.0) {
+      const double k1 = field.max_slope(), w1 = field.max_elevation_rate() * std::abs(t - last.t);
+      const double pad = 1e-5 * suma + 1e-9;
+      const double *le = last.eta_unramped.data(), *lx = last.x.data(), *ly = last.y.data();
+      for (std::size_t i = 0; i < nv; ++i) {
+        const double dx = X[i] - lx[i], dy = Y[i] - ly[i];
+        const double moved = std::sqrt(dx * dx + dy * dy);
+        emax[i] = std::min(cap, r * (le[i] + k1 * moved + w1 + pad) + 1e-9);
+      }
+    } else {
+      std::fill(emax, emax + nv, cap);
+    }
+    std::fill(maybe, maybe + nv, std::uint8_t{0});
     for (const auto& tr : m.triangles)
-      if (std::min({s.z[tr[0]], s.z[tr[1]], s.z[tr[2]]}) < cap)
-        s.maybe[tr[0]] = s.maybe[tr[1]] = s.maybe[tr[2]] = 1;
-    for (std::size_t i = 0; i < nv; ++i)
-      if (s.maybe[i]) s.order[nm++] = std::uint32_t(i);
+      if (Z[tr[0]] < emax[tr[0]] || Z[tr[1]] < emax[tr[1]] || Z[tr[2]] < emax[tr[2]])
+        maybe[tr[0]] = maybe[tr[1]] = maybe[tr[2]] = 1;
+    double *qx = s.qx.data(), *qy = s.qy.data(), *qz = s.qz.data();
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (!maybe[i]) continue;
+      order[nm] = std::uint32_t(i);
+      qx[nm] = X[i];
+      qy[nm] = Y[i];
+      qz[nm++] = Z[i];
+    }
     std::size_t k = nm;
     for (std::size_t i = 0; i < nv; ++i)
-      if (!s.maybe[i]) s.order[k++] = std::uint32_t(i);
-  } else {
-    for (std::size_t i = 0; i < nv; ++i) s.order[i] = std::uint32_t(i);
-  }
-  for (std::size_t j = 0; j < nv; ++j) {
-    const std::uint32_t i = s.order[j];
-    s.qx[j] = s.x[i];
-    s.qy[j] = s.y[i];
-    s.qz[j] = s.z[i];
-  }
-  ocean::BatchOptions bo;
-  bo.parallel = false;
-  bo.simd = opts.fast_kinematics;
-  ocean::KinematicsBatch q;
-  q.x = s.qx.data();
-  q.y = s.qy.data();
-  q.z = s.qz.data();
-  q.eta = s.qeta.data();
-  if (nm > 0) {  // the vertices that can be wet: η, p, u in one pass
+      if (!maybe[i]) order[k++] = std::uint32_t(i);
     q.n = nm;
+    q.x = qx;
+    q.y = qy;
+    q.z = qz;
     if (incident) q.p = s.qp.data();
     if (need_u) {
       q.u = s.qu.data();
       q.v = s.qv.data();
       q.w = s.qw.data();
     }
-    field.kinematics(q, t, bo);
+  } else {  // p = ρ g (η − z) only: η everywhere, in vertex order
+    for (std::size_t i = 0; i < nv; ++i) order[i] = std::uint32_t(i);
+    q.n = nv;
+    q.x = X;
+    q.y = Y;
   }
-  if (nm < nv) {  // the rest: η only
-    ocean::KinematicsBatch r;
-    r.n = nv - nm;
-    r.x = q.x + nm;
-    r.y = q.y + nm;
-    r.eta = q.eta + nm;
-    field.kinematics(r, t, bo);
+  q.eta = s.qeta.data();
+  ocean::BatchOptions bo;
+  bo.parallel = false;
+  bo.simd = opts.fast_kinematics;
+  if (q.n > 0) field.kinematics(q, t, bo);
+  const double* qeta = s.qeta.data();
+  for (std::size_t j = 0; j < q.n; ++j) eta[order[j]] = qeta[j];
+  for (std::size_t j = q.n; j < nv; ++j) eta[order[j]] = emax[order[j]];  // dry: the bound
+  for (std::size_t i = 0; i < nv; ++i) {
+    depth[i] = eta[i] - Z[i];
+    wet[i] = 0;
   }
-  for (std::size_t j = 0; j < nv; ++j) {
-    const std::uint32_t i = s.order[j];
-    s.eta[i] = s.qeta[j];
-    s.depth[i] = s.eta[i] - s.z[i];
-    s.wet[i] = 0;
+  // kept for the next sample's bound (an upper bound on η/r is enough; none after r = 0)
+  s.last.valid = sub && r > 0.0;
+  if (s.last.valid) {
+    s.last.field_serial = field.serial();
+    s.last.t = t;
+    const double inv_r = 1.0 / r;
+    double *le = s.last.eta_unramped.data(), *lx = s.last.x.data(), *ly = s.last.y.data();
+    for (std::size_t i = 0; i < nv; ++i) {
+      le[i] = eta[i] * inv_r;
+      lx[i] = X[i];
+      ly[i] = Y[i];
+    }
   }
-  for (const auto& tr : m.triangles) {
-    if (s.depth[tr[0]] > 0.0 || s.depth[tr[1]] > 0.0 || s.depth[tr[2]] > 0.0)
-      s.wet[tr[0]] = s.wet[tr[1]] = s.wet[tr[2]] = 1;
+  for (const auto& tr : m.triangles)
+    if (depth[tr[0]] > 0.0 || depth[tr[1]] > 0.0 || depth[tr[2]] > 0.0)
+      wet[tr[0]] = wet[tr[1]] = wet[tr[2]] = 1;
+  double* p = s.p.data();
+  V3 *u = s.u.data(), *u_B = s.u_B.data();
+  std::fill(p, p + nv, 0.0);
+  std::fill(u, u + nv, V3::Zero());
+  std::fill(u_B, u_B + nv, V3::Zero());
+  if (!sub) {  // p = ρ g (η − z), hydrostatic to the local surface
+    for (std::size_t i = 0; i < nv; ++i)
+      if (wet[i] && depth[i] > 0.0) p[i] = rho * g * depth[i];
+    return;
   }
+  for (std::size_t j = nm; j < nv; ++j)
+    SEAWAY_CHECK(!wet[order[j]], "a wet vertex above the bound on the surface");
   const Eigen::Matrix3d Rt = pose.R_WB.transpose();
-  for (std::size_t j = 0; j < nv; ++j) {
-    const std::uint32_t i = s.order[j];
-    s.p[i] = 0.0;
-    s.u[i].setZero();
-    s.u_B[i].setZero();
-    if (!s.wet[i]) continue;
-    const bool submerged = s.depth[i] > 0.0;
-    if (!sub) {  // p = ρ g (η − z), hydrostatic to the local surface
-      if (submerged) s.p[i] = rho * g * s.depth[i];
-      continue;
-    }
-    SEAWAY_CHECK(j < nm, "a wet vertex above the highest crest");
+  const double *qp = s.qp.data(), *qu = s.qu.data(), *qv = s.qv.data(), *qw = s.qw.data();
+  for (std::size_t j = 0; j < nm; ++j) {
+    const std::uint32_t i = order[j];
+    if (!wet[i]) continue;
     if (need_u) {
-      s.u[i] = V3(s.qu[j], s.qv[j], s.qw[j]);
-      s.u_B[i] = Rt * s.u[i];
+      u[i] = V3(qu[j], qv[j], qw[j]);
+      u_B[i] = Rt * u[i];
     }
-    if (submerged)  // no tension in the water
-      s.p[i] = incident ? std::max(s.qp[j], 0.0) : rho * g * s.depth[i];
+    if (depth[i] > 0.0)  // no tension in the water
+      p[i] = incident ? std::max(qp[j], 0.0) : rho * g * depth[i];
   }
 }
 
 void clip_panels(const PanelModel& m, PanelState& s) {
   s.integrals_fresh = false;
-  std::size_t n = 0, nc = 0;
+  std::size_t nw = 0, nc = 0;
   std::array<ClipTriangle, 2> out;
+  const std::size_t st = m.triangle_stride, cs = s.clipped_stride;
+  double* row = s.triangle_state.data();
+  double* crow = s.clipped_rows.data();
+  double* cstate = s.clipped_state.data();
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tr = m.triangles[t];
     const std::array<double, 3> d = {s.depth[tr[0]], s.depth[tr[1]], s.depth[tr[2]]};
-    if (d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0) {  // most wet panels: no clipping needed
-      s.pieces[n++] = {std::uint32_t(t), -1};
+    const bool whole = d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0;  // most wet panels
+    row[detail::kMask * st + t] = whole ? 1.0 : 0.0;
+    if (whole) {
+      const V3 us = s.u_B[tr[0]] + s.u_B[tr[1]] + s.u_B[tr[2]];
+      row[detail::kP0 * st + t] = s.p[tr[0]];
+      row[detail::kP1 * st + t] = s.p[tr[1]];
+      row[detail::kP2 * st + t] = s.p[tr[2]];
+      row[detail::kDepthSum * st + t] = d[0] + d[1] + d[2];
+      row[detail::kUsx * st + t] = us.x();
+      row[detail::kUsy * st + t] = us.y();
+      row[detail::kUsz * st + t] = us.z();
+      ++nw;
       continue;
     }
+    for (int r = detail::kP0; r < detail::kStateRows; ++r) row[r * st + t] = 0.0;
     const int k = clip_triangle(d, out);
-    for (int j = 0; j < k; ++j) {
-      s.clipped[nc] = out[j];
-      s.pieces[n++] = {std::uint32_t(t), std::int32_t(nc++)};
+    // each piece a triangle of its own: its vertices, pressures, depths and velocities
+    // interpolated (barycentric weights), with p = d = 0 at the surface crossings
+    for (int j = 0; j < k; ++j, ++nc) {
+      V3 q[3], us = V3::Zero();
+      double pv[3], dsum = 0.0;
+      for (int v = 0; v < 3; ++v) {
+        const auto& w = out[j][v].w;
+        q[v] = V3::Zero();
+        pv[v] = 0.0;
+        double dv = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          if (w[c] == 0.0) continue;
+          const std::uint32_t i = tr[c];
+          q[v] += w[c] * m.vertices_B[i];
+          us += w[c] * s.u_B[i];
+          pv[v] += w[c] * s.p[i];
+          dv += w[c] * s.depth[i];
+        }
+        if (out[j][v].on_surface) pv[v] = dv = 0.0;  // the crossing lies on the surface
+        dsum += dv;
+      }
+      const V3 an = 0.5 * (q[1] - q[0]).cross(q[2] - q[0]);
+      const V3 rc = (q[0] + q[1] + q[2]) * (1.0 / 3.0);
+      const double area = an.norm();
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 3; ++c) crow[(detail::kQ0x + 3 * v + c) * cs + nc] = q[v][c];
+      const V3& n = m.normal_B[t];  // a piece of a planar triangle has its unit normal
+      for (int c = 0; c < 3; ++c) {
+        crow[(detail::kAnx + c) * cs + nc] = an[c];
+        crow[(detail::kRcx + c) * cs + nc] = rc[c];
+        crow[(detail::kNx + c) * cs + nc] = n[c];
+        cstate[(detail::kUsx + c) * cs + nc] = us[c];
+      }
+      crow[detail::kArea * cs + nc] = area;
+      const bool some = area > 0.0;  // a sliver of zero area adds nothing
+      cstate[detail::kMask * cs + nc] = some ? 1.0 : 0.0;
+      cstate[detail::kP0 * cs + nc] = some ? pv[0] : 0.0;
+      cstate[detail::kP1 * cs + nc] = some ? pv[1] : 0.0;
+      cstate[detail::kP2 * cs + nc] = some ? pv[2] : 0.0;
+      cstate[detail::kDepthSum * cs + nc] = some ? dsum : 0.0;
     }
   }
-  s.n_pieces = n;
+  // the lanes past the last piece add nothing
+  for (std::size_t k = nc; k < (nc + 3) / 4 * 4; ++k)
+    for (int r = detail::kMask; r <= detail::kDepthSum; ++r) cstate[r * cs + k] = 0.0;
+  s.n_whole = nw;
+  s.n_clipped = nc;
 }
-
-namespace {
-
-// One submerged piece in body axes: vertices q, their pressure p and depth below the surface
-// d, area × outward normal an, area A, centroid rc; a clipped piece interpolates its
-// triangle's vertex values (barycentric weights), with p = d = 0 on surface crossings.
-struct PieceGeometry {
-  V3 q[3];
-  double pv[3], dv[3];
-  V3 an, rc;
-  double A;
-};
-
-inline void load_piece(const PanelModel& m, const PanelState& s, const PanelState::Piece& pc,
-                       PieceGeometry& g, V3* uq) {
-  constexpr double kThird = 1.0 / 3.0;
-  const auto& tr = m.triangles[pc.tri];
-  if (pc.clip < 0) {  // a whole triangle: its constant body-frame data
-    for (int v = 0; v < 3; ++v) {
-      const std::uint32_t i = tr[v];
-      g.q[v] = m.vertices_B[i];
-      if (uq) uq[v] = s.u_B[i];
-      g.pv[v] = s.p[i];
-      g.dv[v] = s.depth[i];
-    }
-    g.an = m.area_normal_B[pc.tri];
-    g.A = m.area_m2[pc.tri];
-    g.rc = m.centroid_B[pc.tri];
-    return;
-  }
-  for (int v = 0; v < 3; ++v) {
-    const auto& w = s.clipped[pc.clip][v].w;
-    g.q[v] = V3::Zero();
-    if (uq) uq[v] = V3::Zero();
-    g.pv[v] = 0.0;
-    g.dv[v] = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      if (w[j] == 0.0) continue;
-      const std::uint32_t i = tr[j];
-      g.q[v] += w[j] * m.vertices_B[i];
-      if (uq) uq[v] += w[j] * s.u_B[i];
-      g.pv[v] += w[j] * s.p[i];
-      g.dv[v] += w[j] * s.depth[i];
-    }
-    if (s.clipped[pc.clip][v].on_surface)
-      g.pv[v] = g.dv[v] = 0.0;  // the crossing lies on the surface: p = 0
-  }
-  g.an = 0.5 * (g.q[1] - g.q[0]).cross(g.q[2] - g.q[0]);
-  g.A = g.an.norm();
-  g.rc = (g.q[0] + g.q[1] + g.q[2]) * kThird;
-}
-
-}  // namespace
 
 namespace {
 
 // Integrated in body axes (the hull's triangles, normals, areas and centroids are constant
-// there). Local accumulators (kept in registers), summed in piece order: deterministic.
-template <bool kDrag>
+// there) by the vectorised kernel (buoyancy/piece_kernel.h): the whole submerged triangles,
+// then the clipped pieces; the two sums added in that order (deterministic).
 PieceIntegrals integrate(const PanelModel& m, const PanelState& s, double rho, const Pose& pose,
-                         const Twist& tw) {
-  PieceIntegrals out;
+                         const Twist& tw, bool drag) {
   const Hull& hull = *m.hull;
-  const V3 ez_B = pose.R_WB.row(2).transpose();  // world up in body axes
-  V3 Fp = V3::Zero(), Mp = V3::Zero();
-  V3 Fd = V3::Zero(), Md = V3::Zero(), Ff = V3::Zero(), Mf = V3::Zero();
-  double wet_area = 0.0, volume = 0.0;
   // hull speed through the water for the friction Reynolds number Re = U L / ν (ITTC-57)
   double cf = 0.0;
-  if (kDrag && hull.drag.skin_friction) {
+  if (drag && hull.drag.skin_friction) {
     const double U = tw.v_WB.norm();
     cf = ittc57_friction_coefficient(U * m.waterline_length_m / hull.drag.kinematic_viscosity_m2_s);
   }
   const Eigen::Matrix3d& R = pose.R_WB;
+  const V3 ez_B = R.row(2).transpose();  // world up in body axes
   const V3 v_B = R.transpose() * tw.v_WB, w_B = R.transpose() * tw.w_WB;
-  constexpr double kThird = 1.0 / 3.0, kTwelfth = 1.0 / 12.0;
-  PieceGeometry g;
-  V3 uq[3];
-  for (std::size_t k = 0; k < s.n_pieces; ++k) {
-    const auto& pc = s.pieces[k];
-    load_piece(m, s, pc, g, kDrag ? uq : nullptr);
-    if (!(g.A > 0.0)) continue;
-    wet_area += g.A;
-    // volume below the (piecewise-linear) surface: ∇ = ∫ (z − η) n_z dA, z − η = −depth
-    volume -= ez_B.dot(g.an) * (g.dv[0] + g.dv[1] + g.dv[2]) * kThird;
-    // pressure linear over the piece: F = −∫ p n dA = −an (p0 + p1 + p2)/3;
-    // ∫ p r dA = (A/12)[(Σp)(Σr) + Σ p_i r_i] (exact for linear p), M = ∫ r × (−p n) dA
-    const double sp = g.pv[0] + g.pv[1] + g.pv[2];
-    const V3 S =
-        ((3.0 * sp) * g.rc + g.pv[0] * g.q[0] + g.pv[1] * g.q[1] + g.pv[2] * g.q[2]) * kTwelfth;
-    Fp -= g.an * (sp * kThird);
-    Mp -= S.cross(g.an);
-    if constexpr (kDrag) {
-      const V3 uw = (uq[0] + uq[1] + uq[2]) * kThird;
-      const V3 vrel = v_B + w_B.cross(g.rc) - uw;
-      // a piece of a planar triangle has the triangle's unit normal
-      const V3& n = m.normal_B[pc.tri];
-      V3 fp, ff;
-      if (m.steady_pressure_drag) {  // the pressure drag of the steady forward flow only
-        fp = panel_pressure_drag(hull.drag, rho, g.A, n, v_B.x() * n.x());
-        panel_friction(hull.drag, rho, cf, g.A, n, vrel, ff);
-      } else {
-        panel_drag(hull.drag, rho, cf, g.A, n, vrel, fp, ff);
-      }
-      Fd += fp;
-      Md += g.rc.cross(fp);
-      Ff += ff;
-      Mf += g.rc.cross(ff);
-    }
+  detail::WholeTriangles in;
+  for (int c = 0; c < 3; ++c) {
+    in.ez[c] = ez_B[c];
+    in.v[c] = v_B[c];
+    in.w[c] = w_B[c];
   }
-  out.pressure.wrench = {Fp, Mp};
-  out.pressure.wetted_area_m2 = wet_area;
-  out.pressure.submerged_volume_m3 = volume;
-  out.pressure.pieces = s.n_pieces;
-  out.drag = {{Fd, Md}, {Ff, Mf}};
+  in.with_drag = drag;
+  in.steady_pressure_drag = m.steady_pressure_drag;
+  in.linear = hull.drag.linear_pressure_pa_s_m;
+  in.half_rho_cd_pressure = 0.5 * rho * hull.drag.cd_pressure;
+  in.half_rho_cd_suction = 0.5 * rho * hull.drag.cd_suction;
+  in.friction =
+      hull.drag.skin_friction && cf > 0.0 ? 0.5 * rho * cf * (1.0 + hull.drag.form_factor) : 0.0;
+  detail::WholeTriangleSums whole, cut;
+  in.n = in.stride = m.triangle_stride;
+  in.geometry = m.triangle_rows.data();
+  in.state = s.triangle_state.data();
+  detail::integrate_whole(in, whole, true);
+  in.n = (s.n_clipped + 3) / 4 * 4;
+  in.stride = s.clipped_stride;
+  in.geometry = s.clipped_rows.data();
+  in.state = s.clipped_state.data();
+  detail::integrate_whole(in, cut, true);
+  auto sum = [](const double* a, const double* b) {
+    return V3(a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+  };
+  PieceIntegrals out;
+  out.pressure.wrench = {sum(whole.pressure_force, cut.pressure_force),
+                         sum(whole.pressure_moment, cut.pressure_moment)};
+  out.pressure.wetted_area_m2 = whole.area + cut.area;
+  out.pressure.submerged_volume_m3 = whole.volume + cut.volume;
+  out.pressure.pieces = s.n_whole + s.n_clipped;
+  if (drag)
+    out.drag = {{sum(whole.drag_force, cut.drag_force), sum(whole.drag_moment, cut.drag_moment)},
+                {sum(whole.friction_force, cut.friction_force),
+                 sum(whole.friction_moment, cut.friction_moment)}};
   return out;
 }
 
@@ -279,7 +332,7 @@ PieceIntegrals integrate(const PanelModel& m, const PanelState& s, double rho, c
 const PieceIntegrals& integrate_pieces(const PanelModel& m, PanelState& s, double rho,
                                        const Pose& pose, const Twist& tw, bool drag) {
   if (s.integrals_fresh && (s.integrals_drag || !drag)) return s.integrals;
-  s.integrals = drag ? integrate<true>(m, s, rho, pose, tw) : integrate<false>(m, s, rho, pose, tw);
+  s.integrals = integrate(m, s, rho, pose, tw, drag);
   s.integrals_fresh = true;
   s.integrals_drag = drag;
   return s.integrals;

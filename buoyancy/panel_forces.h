@@ -2,13 +2,15 @@
 // Per-panel wave forces on a hull: (hull, pose, velocity, wave field, time) -> wrench about G.
 // Knows nothing of Bullet (DESIGN.md). A step runs named stages:
 //   1. sample_waves: vertices to the world; one kinematics query of the wave field
-//      (ocean::WaveField::kinematics, ocean/wave_kinematics.h): η everywhere, and, in the same
-//      pass, incident pressure and orbital velocity at the vertices that can be wet (those of
-//      triangles reaching below the highest possible crest r(t) Σa);
+//      (ocean::WaveField::kinematics, ocean/wave_kinematics.h): η, incident pressure and
+//      orbital velocity in one pass at the vertices of the triangles that can be wet (those
+//      reaching below a bound on η: the highest possible crest r(t) Σa, or the last sample's η
+//      moved by at most r (Σak |Δx| + Σaω |Δt|)); the other vertices are dry for certain;
 //   2. clip_panels: every triangle clipped against the surface through its vertex heights
 //      (buoyancy/clipping.h) into submerged pieces;
-//   3. integrate_pieces: one pass over the pieces: pressure, linear between its vertices (0 at
-//      surface crossings), integrated exactly as a force at its centre of pressure, and the
+//   3. integrate_pieces: one vectorised pass over the whole submerged triangles and one over
+//      the clipped pieces (buoyancy/piece_kernel.h): pressure, linear between its vertices (0
+//      at surface crossings), integrated exactly as a force at its centre of pressure, and the
 //      damping terms (buoyancy/damping.h) at each piece's centroid; summed about G in a fixed
 //      order.
 //
@@ -102,6 +104,11 @@ struct PanelModel {
   /// radiation damps the oscillations the full per-panel drag used to stand in for: what is
   /// left is the form and residual resistance of the hull going ahead or astern.
   bool steady_pressure_drag = false;
+  /// The same triangles as structure of arrays for the vectorised stage 3 (buoyancy/
+  /// piece_kernel.h): row r (detail::TriangleRow) of triangle t at
+  /// triangle_rows[r * triangle_stride + t]; the stride is the triangle count rounded up to 4.
+  std::vector<double> triangle_rows;
+  std::size_t triangle_stride = 0;
 };
 
 /// Breakdown of one evaluation.
@@ -138,29 +145,43 @@ struct PanelState {
   explicit PanelState(const PanelModel& model);
   /// Records the field the state is used with (no tables: ocean/ owns them). Kept so that a
   /// sea-state change has one place to tell the state (engine Data::bind_wave_field).
-  void bind(const ocean::WaveField& f) { field = &f; }
+  void bind(const ocean::WaveField& f) {
+    field = &f;
+    last.valid = false;
+  }
 
   const ocean::WaveField* field = nullptr;
   // per vertex
+  /// η is the surface elevation at the vertices of triangles that can be wet (maybe), and at
+  /// the others only a bound on it (eta_max; depth = eta − z < 0 there either way).
   std::vector<double> x, y, z, eta, depth, p;
   std::vector<Eigen::Vector3d> u;    ///< orbital velocity at the vertex (surface value above it)
   std::vector<Eigen::Vector3d> u_B;  ///< the same in body axes (0 at dry vertices)
   std::vector<std::uint8_t> wet;     ///< vertex belongs to a triangle with a submerged vertex
-  std::vector<std::uint8_t> maybe;   ///< vertex belongs to a triangle reaching below r Σa
-  std::vector<Eigen::Vector3d> r_W;  ///< vertex position relative to G, world axes [m]
+  std::vector<std::uint8_t> maybe;   ///< vertex belongs to a triangle that can be wet
   // the vertices of one kinematics query, compacted: the ones that can be wet first
   std::vector<std::uint32_t> order;
   std::vector<double> qx, qy, qz, qeta, qp, qu, qv, qw;
-  // per piece
-  /// A submerged piece: a whole triangle (clip < 0) or clipped[clip]. Kept small (8 bytes)
-  /// because most wet triangles need no clipping.
-  struct Piece {
-    std::uint32_t tri;
-    std::int32_t clip;
-  };
-  std::vector<Piece> pieces;
-  std::vector<ClipTriangle> clipped;
-  std::size_t n_pieces = 0;
+  /// The last sample (stage 1), which bounds how high the surface can be at each vertex in
+  /// the next one (the vertices that cannot be wet need η only): its field, time and ramp
+  /// factor, and per vertex the unramped η/r and the horizontal position.
+  struct LastSample {
+    bool valid = false;
+    std::uint64_t field_serial = 0;
+    double t = 0.0;
+    std::vector<double> eta_unramped, x, y;
+  } last;
+  std::vector<double> eta_max;  ///< per vertex: the bound on η this sample [m]
+  // per triangle (stage 2): whole submerged triangles' vertex values beside the model's
+  // triangle_rows (detail::TriangleStateRow rows, the model's stride; 0 unless whole)
+  std::vector<double> triangle_state;
+  std::size_t n_whole = 0;  ///< whole submerged triangles
+  // the pieces of the partly submerged triangles as triangles of their own, in the same rows
+  // (clipped_rows: detail::TriangleRow, clipped_state: detail::TriangleStateRow; stride
+  // clipped_stride; the lanes past n_clipped up to a multiple of 4 have mask 0)
+  std::vector<double> clipped_rows, clipped_state;
+  std::size_t clipped_stride = 0;
+  std::size_t n_clipped = 0;
   // stage 3 of the current sample (integrate_pieces computes it once per sample)
   PieceIntegrals integrals;
   bool integrals_fresh = false;  ///< false after sample_waves / clip_panels
@@ -170,7 +191,8 @@ struct PanelState {
 /// Stage 1: vertex positions, η, incident pressure and orbital velocity.
 void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& field, double t,
                   const Pose& pose, const PanelOptions& opts);
-/// Stage 2: submerged pieces of every triangle.
+/// Stage 2: submerged pieces of every triangle: the whole submerged triangles' vertex values
+/// (s.triangle_state) and the clipped pieces of the others.
 void clip_panels(const PanelModel& m, PanelState& s);
 /// Stage 3: one pass over the submerged pieces: the pressure integral, and with drag the
 /// per-panel pressure drag and skin friction (buoyancy/damping.h) at each piece's centroid

@@ -8,6 +8,13 @@ function(seaway_module name)
     add_library(seaway_${name} STATIC ${srcs})
     target_include_directories(seaway_${name} PUBLIC ${PROJECT_SOURCE_DIR})
     target_link_libraries(seaway_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+    # *_avx2.cpp kernels are compiled for AVX2 + FMA and called only after
+    # core::cpu_has_avx2_fma() (core/cpu.h), so the library still runs without them
+    set(avx2_srcs ${srcs})
+    list(FILTER avx2_srcs INCLUDE REGEX ".*_avx2\\.cpp$")
+    if(avx2_srcs)
+      set_source_files_properties(${avx2_srcs} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    endif()
   else()
     add_library(seaway_${name} INTERFACE)
     target_include_directories(seaway_${name} INTERFACE ${PROJECT_SOURCE_DIR})

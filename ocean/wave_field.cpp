@@ -2,25 +2,16 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
+#include "core/cpu.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "ocean/wave_kernel.h"
 
 namespace seaway::ocean {
-
-namespace detail {
-bool cpu_has_avx2_fma() {
-#if defined(__x86_64__) || defined(__i386__)
-  static const bool ok = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return ok;
-#else
-  return false;
-#endif
-}
-}  // namespace detail
 
 double WaveComponent::kx() const { return k_rad_m * std::sin(direction_rad); }
 double WaveComponent::ky() const { return k_rad_m * std::cos(direction_rad); }
@@ -61,7 +52,7 @@ template <int NC, int NS>
 void wave_sums(bool simd, const detail::KernelView& k, const double* x, const double* y,
                std::size_t n, double t, const float* const* wc, const float* const* ws,
                double* const* oc, double* const* os) {
-  if (simd && detail::cpu_has_avx2_fma()) {
+  if (simd && core::cpu_has_avx2_fma()) {
     detail::wave_sums_avx2<NC, NS>(k, x, y, n, t, wc, ws, oc, os);
   } else {
     wave_sums_scalar<NC, NS>(k, x, y, n, t, wc, ws, oc, os);
@@ -87,6 +78,8 @@ Profiles profiles(double k, double zs, double h) {
 
 WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opts)
     : components_(std::move(components)), opts_(opts) {
+  static std::atomic<std::uint64_t> serials{0};
+  serial_ = ++serials;
   if (!(opts_.depth_m > 0.0))
     throw Error("depth_m: must be > 0 (or absent for deep water), got " + num(opts_.depth_m));
   if (!(std::isfinite(opts_.gravity_m_s2) && opts_.gravity_m_s2 > 0.0))
@@ -114,7 +107,9 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
     c.k_rad_m = wavenumber(c.omega_rad_s, opts_.depth_m, opts_.gravity_m_s2);
     max_crest_ += c.amplitude_m;
     sum_ak += c.amplitude_m * c.k_rad_m;
+    max_rate_ += c.amplitude_m * c.omega_rad_s;
   }
+  max_slope_ = sum_ak;
   // Finite depth: the sea bed must stay under water in the troughs. The trough depth is the
   // amplitude of a single component, and for several components their significant amplitude
   // Hs/2 = 2 √m0 (m0 = Σ a²/2), at most the bound Σ a. Linear theory needs depth ≫ amplitude;
@@ -195,7 +190,7 @@ double WaveField::ramp_rate(double t) const {
 
 bool WaveField::deep() const { return !std::isfinite(opts_.depth_m); }
 
-bool WaveField::simd_available() { return detail::cpu_has_avx2_fma(); }
+bool WaveField::simd_available() { return core::cpu_has_avx2_fma(); }
 
 SeaSummary WaveField::summary() const {
   SeaSummary s;
@@ -567,7 +562,7 @@ void WaveField::kinematics(const KinematicsBatch& b, double t, const BatchOption
   SEAWAY_CHECK(
       !b.slope_x == !b.slope_y && !b.u == !b.v && !b.u == !b.w && !b.ax == !b.ay && !b.ax == !b.az,
       "kinematics: slope, velocity and acceleration are all components or none");
-  const bool simd = opts.simd && detail::cpu_has_avx2_fma() && opts_.gerstner_steepness == 0.0;
+  const bool simd = opts.simd && core::cpu_has_avx2_fma() && opts_.gerstner_steepness == 0.0;
   detail::KinematicsView kv;
   if (simd) {
     const Kernel& K = kernel_;

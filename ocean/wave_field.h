@@ -19,6 +19,7 @@
 // The field is immutable after construction (model); every query is const and thread-safe.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -92,6 +93,15 @@ class WaveField {
   SeaSummary summary() const;
   /// Σ a_i [m]: no crest or trough exceeds it (padding for culling bounds).
   double max_crest_m() const { return max_crest_; }
+  /// Σ a_i k_i: no slope |∇η| of the linear surface exceeds it [-]. With max_elevation_rate()
+  /// it bounds how far η can move: |η(x', t') − η(x, t)| ≤ r [Σak |x' − x| + Σaω |t' − t|]
+  /// for a ramp factor r held constant (linear surface; Gerstner fields are not bounded so).
+  double max_slope() const { return max_slope_; }
+  /// A number no other field built in this process has (copies keep it: same sea): lets a
+  /// user of a field's past samples tell it is still the same sea.
+  std::uint64_t serial() const { return serial_; }
+  /// Σ a_i ω_i: no |∂η/∂t| of the linear surface exceeds it [m/s].
+  double max_elevation_rate() const { return max_rate_; }
   /// The ramp factor r(t) ∈ [0, 1] (1 without a ramp) and its time derivative [1/s].
   double ramp(double t) const;
   double ramp_rate(double t) const;
@@ -198,7 +208,8 @@ class WaveField {
 
   std::vector<WaveComponent> components_;
   WaveFieldOptions opts_;
-  double max_crest_ = 0.0;
+  double max_crest_ = 0.0, max_slope_ = 0.0, max_rate_ = 0.0;
+  std::uint64_t serial_ = 0;
   Kernel kernel_;
 };
 

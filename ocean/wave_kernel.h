@@ -54,7 +54,4 @@ struct KinematicsView {
 /// the sub-surface sums reuse those sines and cosines. Linear (non-Gerstner) fields only.
 void kinematics_avx2(const KinematicsView& k, double t, const KinematicsBatch& io);
 
-/// True when the CPU runs AVX2 and FMA.
-bool cpu_has_avx2_fma();
-
 }  // namespace seaway::ocean::detail

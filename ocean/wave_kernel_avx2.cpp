@@ -1,5 +1,5 @@
 // AVX2 + FMA kernel of the wave sums (see wave_kernel.h). Compiled with -mavx2 -mfma; only
-// called after cpu_has_avx2_fma().
+// called after core::cpu_has_avx2_fma() (core/cpu.h).
 #include <immintrin.h>
 
 #include "ocean/wave_kernel.h"

@@ -254,3 +254,121 @@ TEST(PanelForces, FastKinematicsMatchesDoublePrecision) {
 
 }  // namespace
 }  // namespace seaway::buoyancy
+
+#include "buoyancy/damping.h"
+#include "buoyancy/piece_kernel.h"
+#include "core/cpu.h"
+
+namespace seaway::buoyancy {
+namespace {
+
+// The whole-triangle kernel (buoyancy/piece_kernel.h), portable and AVX2, against the same
+// sums written out per triangle with Eigen: pressure F = −an Σp/3 and M = ∫ r × (−p n) dA for
+// p linear, volume −(e_z·an) Σd/3, area, and the per-panel drag of buoyancy/damping.h at the
+// centroid; a moving, heeled box in a 32-component sea, with and without the steady-flow drag.
+TEST(PanelForces, WholeTriangleKernelMatchesPerTriangleSums) {
+  ocean::SeaStateSpec sp;
+  sp.type = ocean::SeaType::kJonswap;
+  sp.hs_m = 3;
+  sp.tp_s = 9;
+  sp.spreading_s = 10;
+  sp.components = 32;
+  sp.seed = 5;
+  const ocean::WaveField f = ocean::build_wave_field(sp);
+  Hull h = box_hull(60, 12, 10, 40, 8, 8, 5.0);
+  h.drag.linear_pressure_pa_s_m = 30.0;
+  for (bool steady : {false, true}) {
+    PanelModel m(h);
+    m.steady_pressure_drag = steady;
+    PanelState s(m);
+    const Pose pose = at(10.0, 5.0, 1.0, 0.05, -0.03);
+    Twist tw;
+    tw.v_WB = Eigen::Vector3d(4.0, 0.7, -0.3);
+    tw.w_WB = Eigen::Vector3d(0.05, -0.02, 0.03);
+    sample_waves(m, s, f, 12.0, pose, {});
+    clip_panels(m, s);
+    const double rho = 1025.0;
+    const Eigen::Matrix3d Rt = pose.R_WB.transpose();
+    const Eigen::Vector3d ez = pose.R_WB.row(2).transpose(), v_B = Rt * tw.v_WB, w_B = Rt * tw.w_WB;
+    const double cf = ittc57_friction_coefficient(tw.v_WB.norm() * m.waterline_length_m /
+                                                  h.drag.kinematic_viscosity_m2_s);
+    Eigen::Vector3d Fp = Eigen::Vector3d::Zero(), Mp = Fp, Fd = Fp, Md = Fp, Ff = Fp, Mf = Fp;
+    double area = 0, volume = 0, scale_f = 0, scale_d = 0;
+    std::size_t whole = 0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tr = m.triangles[t];
+      if (!(s.depth[tr[0]] > 0 && s.depth[tr[1]] > 0 && s.depth[tr[2]] > 0)) continue;
+      ++whole;
+      const Eigen::Vector3d& an = m.area_normal_B[t];
+      double sp3 = 0, sd = 0;
+      Eigen::Vector3d S = Eigen::Vector3d::Zero(), us = Eigen::Vector3d::Zero();
+      for (int v = 0; v < 3; ++v) {
+        sp3 += s.p[tr[v]];
+        sd += s.depth[tr[v]];
+        us += s.u_B[tr[v]];
+      }
+      for (int v = 0; v < 3; ++v) S += (sp3 + s.p[tr[v]]) * m.vertices_B[tr[v]] / 12.0;
+      Fp -= an * sp3 / 3.0;
+      Mp -= S.cross(an);
+      area += m.area_m2[t];
+      volume -= ez.dot(an) * sd / 3.0;
+      scale_f += an.norm() * sp3;
+      const Eigen::Vector3d& rc = m.centroid_B[t];
+      const Eigen::Vector3d vrel = v_B + w_B.cross(rc) - us / 3.0;
+      Eigen::Vector3d fp, ff;
+      panel_drag(h.drag, rho, cf, m.area_m2[t], m.normal_B[t], vrel, fp, ff);
+      if (steady)
+        fp = panel_pressure_drag(h.drag, rho, m.area_m2[t], m.normal_B[t],
+                                 v_B.x() * m.normal_B[t].x());
+      Fd += fp;
+      Md += rc.cross(fp);
+      Ff += ff;
+      Mf += rc.cross(ff);
+      scale_d += fp.norm() + ff.norm();
+    }
+    ASSERT_GT(whole, 200u);
+    ASSERT_LT(whole, m.triangles.size());
+    EXPECT_EQ(s.n_whole, whole);
+    EXPECT_GT(s.n_clipped, 20u);
+
+    detail::WholeTriangles in;
+    in.n = in.stride = m.triangle_stride;
+    in.geometry = m.triangle_rows.data();
+    in.state = s.triangle_state.data();
+    for (int c = 0; c < 3; ++c) {
+      in.ez[c] = ez[c];
+      in.v[c] = v_B[c];
+      in.w[c] = w_B[c];
+    }
+    in.with_drag = true;
+    in.steady_pressure_drag = steady;
+    in.linear = h.drag.linear_pressure_pa_s_m;
+    in.half_rho_cd_pressure = 0.5 * rho * h.drag.cd_pressure;
+    in.half_rho_cd_suction = 0.5 * rho * h.drag.cd_suction;
+    in.friction = 0.5 * rho * cf * (1.0 + h.drag.form_factor);
+    auto v3 = [](const double* d) { return Eigen::Vector3d(d[0], d[1], d[2]); };
+    const double L = 30.0;  // moment arm scale [m]
+    auto check = [&](const detail::WholeTriangleSums& r, const char* which) {
+      SCOPED_TRACE(std::string(which) + (steady ? ", steady drag" : ", full drag"));
+      EXPECT_LT((v3(r.pressure_force) - Fp).norm(), 1e-12 * scale_f);
+      EXPECT_LT((v3(r.pressure_moment) - Mp).norm(), 1e-12 * scale_f * L);
+      EXPECT_LT((v3(r.drag_force) - Fd).norm(), 1e-12 * scale_d);
+      EXPECT_LT((v3(r.drag_moment) - Md).norm(), 1e-12 * scale_d * L);
+      EXPECT_LT((v3(r.friction_force) - Ff).norm(), 1e-12 * scale_d);
+      EXPECT_LT((v3(r.friction_moment) - Mf).norm(), 1e-12 * scale_d * L);
+      EXPECT_NEAR(r.area, area, 1e-12 * area);
+      EXPECT_NEAR(r.volume, volume, 1e-12 * area * 10.0);
+    };
+    detail::WholeTriangleSums portable;
+    detail::integrate_whole_portable(in, portable);
+    check(portable, "portable");
+    if (core::cpu_has_avx2_fma()) {
+      detail::WholeTriangleSums avx2;
+      detail::integrate_whole_avx2(in, avx2);
+      check(avx2, "avx2");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace seaway::buoyancy

@@ -112,3 +112,74 @@ TEST(PanelState, BundledHullsFloatUnderPanelForces) {
 
 }  // namespace
 }  // namespace seaway::buoyancy
+
+namespace seaway::buoyancy {
+namespace {
+
+// Stage 1 bounds η at each vertex from the state's last sample (η moves by at most
+// r (Σak |Δx| + Σaω |Δt|)) and skips the vertices that cannot be wet. The forces must be
+// exactly those of a state without a past, which only has the highest crest r Σa to go by:
+// the same vertices get wave kinematics, point by point the same numbers. Along a path with
+// small steps, large jumps in time and place, a ramp, and a change of sea.
+TEST(PanelState, BoundFromTheLastSampleChangesNothing) {
+  const Hull hull = config::load_hull("ship120");
+  const PanelModel m(hull);
+  ocean::SeaStateSpec spec;
+  spec.type = ocean::SeaType::kJonswap;
+  spec.hs_m = 3;
+  spec.tp_s = 9;
+  spec.spreading_s = 10;
+  spec.components = 32;
+  spec.seed = 5;
+  spec.ramp_s = 20;
+  const ocean::WaveField ramped = ocean::build_wave_field(spec);
+  spec.ramp_s = 0;
+  spec.hs_m = 5;
+  spec.seed = 9;
+  const ocean::WaveField rougher = ocean::build_wave_field(spec);
+  PanelState tracked(m);
+  std::size_t fewer = 0, samples = 0;
+  const double keel = hull.cg_H.z() - 6.0;
+  auto pose_at = [&](double t, double jump) {
+    Pose p;
+    p.p_WB = Eigen::Vector3d(6.0 * t + jump, 0.5 * t, keel + 0.4 * std::sin(0.7 * t));
+    p.R_WB = (Eigen::AngleAxisd(0.3 * std::sin(0.5 * t), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(0.05 * std::sin(0.9 * t), Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(0.15 * std::sin(0.45 * t), Eigen::Vector3d::UnitX()))
+                 .toRotationMatrix();
+    return p;
+  };
+  Twist tw;
+  tw.v_WB = Eigen::Vector3d(6.0, 0.5, 0.1);
+  tw.w_WB = Eigen::Vector3d(0.05, -0.01, 0.02);
+  auto run = [&](const ocean::WaveField& f, double t0, double t1, double dt, double jump) {
+    tracked.bind(f);
+    for (double t = t0; t < t1; t += dt) {
+      const Pose p = pose_at(t, jump);
+      PanelState fresh(m);
+      const PanelResult a = evaluate_panels(m, tracked, f, t, p, tw);
+      const PanelResult b = evaluate_panels(m, fresh, f, t, p, tw);
+      ASSERT_EQ(a.total.force_W, b.total.force_W) << "t " << t;
+      ASSERT_EQ(a.total.torque_W, b.total.torque_W) << "t " << t;
+      ASSERT_EQ(a.submerged_volume_m3, b.submerged_volume_m3);
+      ASSERT_EQ(a.pieces, b.pieces);
+      std::size_t na = 0, nb = 0;
+      for (std::size_t i = 0; i < tracked.maybe.size(); ++i) {
+        na += tracked.maybe[i];
+        nb += fresh.maybe[i];
+      }
+      ASSERT_LE(na, nb);
+      fewer += na < nb;
+      ++samples;
+    }
+  };
+  run(ramped, 0.0, 1.0, 0.005, 0.0);         // the ramp's start, small steps
+  run(ramped, 18.0, 23.0, 0.05, 0.0);        // through the ramp's end
+  run(ramped, 300.0, 310.0, 2.5, 500.0);     // large jumps in time and place
+  run(rougher, 310.0, 312.0, 0.005, 500.0);  // another sea: the old bound must not be used
+  // the bound is what makes stage 1 cheaper: it leaves vertices out most of the time
+  EXPECT_GT(fewer, samples / 2) << fewer << " of " << samples;
+}
+
+}  // namespace
+}  // namespace seaway::buoyancy

@@ -15,7 +15,7 @@
 namespace seaway::engine {
 namespace {
 
-constexpr std::uint64_t kPinned = 0x31ceccf9b7ec5bf2ULL;  // GCC 12.2 -O3, Debian 12, x86-64
+constexpr std::uint64_t kPinned = 0xd509cad938268889ULL;  // GCC 12.2 -O3, Debian 12, x86-64
 
 std::uint64_t run(int steps, ThreadPool* pool = nullptr) {
   ocean::SeaStateSpec s;
