@@ -248,9 +248,12 @@ int cmd_rao(const std::vector<std::string>& args) {
           "rao: --particulars describe no hull to simulate: add --no-physics, or give --hull");
   }
   std::optional<buoyancy::Hull> hull;
+  engine::ActuatorSpecs actuators;  // aboard the towed hull, at rest
   if (!particulars) {
     const std::string name = a.given("hull") ? a.str("hull") : "wigley3";
-    hull = config::load_hull(name);
+    engine::VesselDesign vessel = config::load_vessel(name);
+    hull = std::move(vessel.hull);
+    actuators = std::move(vessel.actuators);
     hull_name = hull->name;
     // main particulars of the floating hull for the closed form: L, B of the mesh, T the
     // equilibrium draft, C_B = ∇/(L B T)
@@ -416,7 +419,7 @@ int cmd_rao(const std::vector<std::string>& args) {
           tc.mu_rad = mu;
           tc.omega_rad_s = r.c.omega_rad_s;
           tc.steepness = r.c.steepness;
-          const engine::TowingResult tr = engine::run_towing_case(*hull, tc);
+          const engine::TowingResult tr = engine::run_towing_case(*hull, actuators, tc);
           for (int d = 0; d < 3; ++d) {
             r.physics.amp[d] = tr.amp[d];
             r.physics.phase_deg[d] = ocean::rad_to_deg(tr.phase_rad[d]);

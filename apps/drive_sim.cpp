@@ -63,6 +63,7 @@ DriveSim::Vessel DriveSim::make_vessel(const engine::VesselSpec& spec) const {
   Vessel v;
   v.name = spec.name;
   v.hull = spec.hull;
+  v.actuators = spec.actuators;
   v.start = engine::initial_pose(spec, rho_, g_);
   v.start_twist.v_WB = v.start.R_WB * Eigen::Vector3d(spec.speed_m_s, 0, 0);
   v.start_controls = spec.controls;
@@ -77,7 +78,7 @@ DriveSim::Vessel DriveSim::make_vessel(const engine::VesselSpec& spec) const {
 }
 
 void DriveSim::add_to_world(Vessel& v) {
-  const int i = world_->add_vessel(*v.hull, v.name, v.start, v.start_twist);
+  const int i = world_->add_vessel(*v.hull, v.actuators, v.name, v.start, v.start_twist);
   helms_.emplace_back(v.start_controls, v.commands, v.manoeuvre,
                       ocean::compass_heading_of(v.start.R_WB));
   // already under way, as in seaway run
@@ -124,7 +125,8 @@ void DriveSim::select_next(int direction) {
 }
 
 std::size_t DriveSim::spawn(const std::string& hull_name) {
-  auto hull = std::make_shared<const buoyancy::Hull>(config::load_hull(hull_name));
+  engine::VesselDesign design = config::load_vessel(hull_name);
+  auto hull = std::make_shared<const buoyancy::Hull>(std::move(design.hull));
   const engine::VesselState s = world_->state(int(selected_));
   const double psi = ocean::compass_heading_of(s.pose.R_WB);
   const double r_new = plan_radius(*hull), r_sel = plan_radius(*sel().hull);
@@ -166,6 +168,7 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
                        [&](const Vessel& v) { return v.name == name; }));
   spec.name = name;
   spec.hull = hull;
+  spec.actuators = std::move(design.actuators);
   spec.x_m = spot->x();
   spec.y_m = spot->y();
   spec.heading_rad = psi;
@@ -181,28 +184,31 @@ void DriveSim::take_helm(const engine::Controls& c) {
 }
 
 double DriveSim::max_rpm() const {
-  return sel().hull->propellers.empty() ? 0.0 : sel().hull->propellers.front().max_rpm;
+  const auto& props = sel().actuators.propellers;
+  return props.empty() ? 0.0 : props.front().max_rpm;
 }
 double DriveSim::max_rudder_rad() const {
-  return sel().hull->rudders.empty() ? 0.0 : sel().hull->rudders.front().max_angle_rad;
+  const auto& rudders = sel().actuators.rudders;
+  return rudders.empty() ? 0.0 : rudders.front().max_angle_rad;
 }
 bool DriveSim::controllable_pitch() const {
   return world_->actuators(int(selected_)).controllable_pitch();
 }
 double DriveSim::min_pitch_ratio() const {
-  for (const auto& p : sel().hull->propellers)
+  for (const auto& p : sel().actuators.propellers)
     if (p.controllable_pitch) return p.min_pitch_ratio;
   return 0.0;
 }
 double DriveSim::max_pitch_ratio() const {
-  for (const auto& p : sel().hull->propellers)
+  for (const auto& p : sel().actuators.propellers)
     if (p.controllable_pitch) return p.max_pitch_ratio;
   return 0.0;
 }
 double DriveSim::pitch_ratio_cmd() const {
   const double cmd = helm().controls().pitch_ratio;
   if (!std::isnan(cmd)) return cmd;
-  return sel().hull->propellers.empty() ? 0.0 : sel().hull->propellers.front().pitch_ratio;
+  const auto& props = sel().actuators.propellers;
+  return props.empty() ? 0.0 : props.front().pitch_ratio;
 }
 
 void DriveSim::set_shaft_rpm(double rpm) {

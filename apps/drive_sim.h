@@ -154,6 +154,7 @@ class DriveSim {
   struct Vessel {
     std::string name;
     std::shared_ptr<const buoyancy::Hull> hull;
+    engine::ActuatorSpecs actuators;
     buoyancy::Pose start;
     buoyancy::Twist start_twist;
     engine::Controls start_controls;

@@ -46,10 +46,11 @@ std::shared_ptr<const ocean::WaveField> sea32() {
   return f;
 }
 
-const buoyancy::Hull& ship() {
-  static const buoyancy::Hull h = config::load_hull("ship120");
-  return h;
+const engine::VesselDesign& ship_vessel() {
+  static const engine::VesselDesign v = config::load_vessel("ship120");
+  return v;
 }
+const buoyancy::Hull& ship() { return ship_vessel().hull; }
 
 void EngineWorld_baseline_panel_forces(benchmark::State& st) {
   buoyancy::PanelModel m(ship());
@@ -87,7 +88,7 @@ void EngineWorld_ships(benchmark::State& st) {
     const buoyancy::Pose p = engine::initial_pose(v, 1025, 9.81);
     buoyancy::Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
-    const int k = w.add_vessel(ship(), "s" + std::to_string(i), p, tw);
+    const int k = w.add_vessel(ship_vessel(), "s" + std::to_string(i), p, tw);
     engine::Controls c;
     c.shaft_rpm = 150;
     w.set_controls(k, c);

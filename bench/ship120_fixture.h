@@ -1,20 +1,23 @@
 #pragma once
-// ship120 as bundled and its hydrodynamic database (strip theory at the hull file's settings,
-// from the on-disk cache when it is there), built once per process for the benchmarks that
-// need them (ship120_database_bench.cpp, ghost_bench.cpp).
+// ship120 as bundled (hull and actuators) and its hydrodynamic database (strip theory at the hull
+// file's settings, from the on-disk cache when it is there), built once per process for the
+// benchmarks that need them (ship120_database_bench.cpp, ghost_bench.cpp).
 #include <memory>
 
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
+#include "engine/vessel_design.h"
 #include "hydro/database.h"
 
 namespace seaway::bench {
 
-inline const buoyancy::Hull& ship120() {
-  static const buoyancy::Hull h = config::load_hull("ship120");
-  return h;
+inline const engine::VesselDesign& ship120_vessel() {
+  static const engine::VesselDesign v = config::load_vessel("ship120");
+  return v;
 }
+
+inline const buoyancy::Hull& ship120() { return ship120_vessel().hull; }
 
 /// Null when the hull has no database.
 inline std::shared_ptr<const hydro::Database> ship120_database() {

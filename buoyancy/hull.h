@@ -26,34 +26,6 @@ struct PanelDragCoefficients {
   double kinematic_viscosity_m2_s = 1.19e-6;  ///< ν [m²/s] (sea water at 15 °C, ITTC 2011)
 };
 
-/// A propeller as the engine needs it (Wageningen B-series).
-struct PropellerSpec {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< hull frame [m]
-  double diameter_m = 0.0;
-  double pitch_ratio = 1.0;       ///< P/D [-]
-  double blade_area_ratio = 0.7;  ///< A_E/A_0 [-]
-  int blades = 4;
-  double max_rpm = 0.0;           ///< shaft speed limit [rev/min]
-  double rpm_rate = 0.0;          ///< shaft acceleration limit [rev/min per s]; 0 = none
-  double wake_fraction = 0.0;     ///< w [-]
-  double thrust_deduction = 0.0;  ///< t [-]
-  /// Controllable pitch (CPP): the helm sets P/D at constant shaft speed (file:
-  /// controllable_pitch, pitch_range, pitch_rate_per_s). pitch_ratio is then the initial P/D.
-  bool controllable_pitch = false;
-  double min_pitch_ratio = 0.5, max_pitch_ratio = 1.4;  ///< CPP command range [-] (B-series)
-  double pitch_rate_per_s = 0.05;                       ///< CPP pitch change rate [P/D per s]
-};
-
-/// A rudder as the engine needs it.
-struct RudderSpec {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< centre of pressure, hull frame [m]
-  double area_m2 = 0.0;
-  double span_m = 0.0;            ///< for the aspect ratio span²/area
-  double max_angle_rad = 0.61;    ///< [rad] (file: max_angle_deg, default 35)
-  double rate_rad_s = 0.0407;     ///< [rad/s] (file: rate_deg_s, default 2.33 = IMO 65° in 28 s)
-  double stall_angle_rad = 0.61;  ///< [rad] (file: stall_angle_deg, default 35)
-};
-
 /// The settings of `"hydrodynamics": {"strip_theory": {...}}` (docs/hulls.md, "Strip theory"):
 /// what hydro::strip_theory computes for the hull. Unset values take defaults chosen from the
 /// hull's size by config/hydro/loader.h.
@@ -113,8 +85,6 @@ struct Hull {
   Eigen::Matrix<double, 6, 1> quadratic_damping =
       Eigen::Matrix<double, 6, 1>::Zero();  ///< B2 diag [N s²/m², N m s²/rad²]
   PanelDragCoefficients drag;
-  std::vector<PropellerSpec> propellers;
-  std::vector<RudderSpec> rudders;
   std::optional<double> design_draft_m;  ///< float_at_draft_m when given [m]
   HydrodynamicsSpec hydrodynamics;       ///< "hydrodynamics": its database, if any
   /// "dis_entity_type": [country, category, subcategory, specific] of the DIS entity type after

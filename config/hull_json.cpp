@@ -226,10 +226,11 @@ TriMesh read_geometry(const nlohmann::json& j, const std::string& where,
 
 }  // namespace
 
-Hull read_hull(const nlohmann::json& j, const std::string& where,
-               const std::filesystem::path& base_dir) {
+engine::VesselDesign read_vessel(const nlohmann::json& j, const std::string& where,
+                                 const std::filesystem::path& base_dir) {
   ObjectReader r(j, where);
-  Hull h;
+  engine::VesselDesign v;
+  Hull& h = v.hull;
   h.source = where;
   h.name = r.has("name") ? r.string("name") : std::filesystem::path(where).stem().string();
   h.description = r.has("description") ? r.string("description") : "";
@@ -344,7 +345,7 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
       ObjectReader a(arr[i], where + ": actuators[" + std::to_string(i) + "]");
       const std::string type = a.string("type");
       if (type == "propeller") {
-        PropellerSpec p;
+        engine::PropellerSpec p;
         p.position_m = vec3(a, "position_m");
         p.diameter_m = positive(a, "diameter_m", 0.0);
         p.pitch_ratio = positive(a, "pitch_ratio", p.pitch_ratio);
@@ -378,9 +379,9 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
             !(p.pitch_ratio >= p.min_pitch_ratio && p.pitch_ratio <= p.max_pitch_ratio))
           a.fail("pitch_ratio", "the initial P/D must lie in pitch_range");
         a.finish();
-        h.propellers.push_back(p);
+        v.actuators.propellers.push_back(p);
       } else if (type == "rudder") {
-        RudderSpec d;
+        engine::RudderSpec d;
         d.position_m = vec3(a, "position_m");
         d.area_m2 = positive(a, "area_m2", 0.0);
         d.span_m = positive(a, "span_m", 0.0);
@@ -388,7 +389,7 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
         d.rate_rad_s = ocean::deg_to_rad(positive(a, "rate_deg_s", 65.0 / 28.0));
         d.stall_angle_rad = ocean::deg_to_rad(positive(a, "stall_angle_deg", 35.0));
         a.finish();
-        h.rudders.push_back(d);
+        v.actuators.rudders.push_back(d);
       } else {
         a.fail("type", "unknown actuator type '" + type + "' (propeller, rudder)");
       }
@@ -449,10 +450,15 @@ Hull read_hull(const nlohmann::json& j, const std::string& where,
     }
   }
   r.finish();
-  return h;
+  return v;
 }
 
-Hull load_hull(const std::string& name_or_path) {
+Hull read_hull(const nlohmann::json& j, const std::string& where,
+               const std::filesystem::path& base_dir) {
+  return read_vessel(j, where, base_dir).hull;
+}
+
+engine::VesselDesign load_vessel(const std::string& name_or_path) {
   std::filesystem::path p = name_or_path;
   const bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".json";
   if (!is_path) {
@@ -473,9 +479,11 @@ Hull load_hull(const std::string& name_or_path) {
   } catch (const nlohmann::json::exception& e) {  // e.g. a number overflowing a double
     throw Error(where + ": invalid JSON: " + e.what());
   }
-  Hull h = read_hull(j, where, p.parent_path());
-  if (!is_path) h.name = name_or_path;
-  return h;
+  engine::VesselDesign v = read_vessel(j, where, p.parent_path());
+  if (!is_path) v.hull.name = name_or_path;
+  return v;
 }
+
+Hull load_hull(const std::string& name_or_path) { return load_vessel(name_or_path).hull; }
 
 }  // namespace seaway::config

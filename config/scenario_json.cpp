@@ -64,7 +64,7 @@ bool read_side(const ObjectReader& r, const std::string& key, bool fallback_star
 }
 
 Manoeuvre read_manoeuvre(const nlohmann::json& j, const std::string& file, const std::string& path,
-                         const buoyancy::Hull& hull) {
+                         const buoyancy::Hull& hull, const ActuatorSpecs& actuators) {
   ObjectReader r(j, file, path);
   Manoeuvre m;
   const std::string type = r.string("type");
@@ -84,7 +84,7 @@ Manoeuvre read_manoeuvre(const nlohmann::json& j, const std::string& file, const
       r.fail("switch_deg", "must lie in (0, 90)");
   } else if (type == "stopping") {
     m.type = ManoeuvreType::kStopping;
-    const double max_rpm = hull.propellers.empty() ? 0.0 : hull.propellers[0].max_rpm;
+    const double max_rpm = actuators.propellers.empty() ? 0.0 : actuators.propellers[0].max_rpm;
     m.astern_rpm = r.number("astern_rpm", -max_rpm);
     if (!(m.astern_rpm <= 0.0)) r.fail("astern_rpm", "must be <= 0 (astern)");
   } else {
@@ -92,22 +92,21 @@ Manoeuvre read_manoeuvre(const nlohmann::json& j, const std::string& file, const
   }
   if (m.type != ManoeuvreType::kStopping && !(m.rudder_rad > 0.0 && m.rudder_rad <= deg_to_rad(90)))
     r.fail("rudder_deg", "must lie in (0, 90]");
-  if (m.type != ManoeuvreType::kStopping && hull.rudders.empty())
+  if (m.type != ManoeuvreType::kStopping && actuators.rudders.empty())
     r.fail("type", "the hull '" + hull.name + "' has no rudder");
   r.finish();
   return m;
 }
 
-std::shared_ptr<const buoyancy::Hull> read_hull_ref(const nlohmann::json& j,
-                                                    const std::string& file,
-                                                    const std::string& path,
-                                                    const std::filesystem::path& base_dir) {
+// a vessel's "hull": a bundled name, a file, or a definition — the hull and its actuators
+VesselDesign read_hull_ref(const nlohmann::json& j, const std::string& file,
+                           const std::string& path, const std::filesystem::path& base_dir) {
   if (j.is_string()) {
     const std::string s = j.get<std::string>();
     const bool is_path = s.find('/') != std::string::npos ||
                          (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
     try {
-      return std::make_shared<buoyancy::Hull>(load_hull(is_path ? (base_dir / s).string() : s));
+      return load_vessel(is_path ? (base_dir / s).string() : s);
     } catch (const Error& e) {
       throw Error(file + ": " + path + ": " + e.what());
     }
@@ -115,22 +114,20 @@ std::shared_ptr<const buoyancy::Hull> read_hull_ref(const nlohmann::json& j,
   ObjectReader r(j, file, path);
   const int given = int(r.has("name")) + int(r.has("file")) + int(r.has("definition"));
   if (given != 1) r.fail("name", "give exactly one of name, file or definition");
-  std::shared_ptr<const buoyancy::Hull> hull;
+  VesselDesign vessel;
   if (r.has("definition")) {
-    hull = std::make_shared<buoyancy::Hull>(
-        read_hull(j.at("definition"), file + ": " + r.path_of("definition"), base_dir));
+    vessel = read_vessel(j.at("definition"), file + ": " + r.path_of("definition"), base_dir);
   } else {
     const std::string key = r.has("name") ? "name" : "file";
     const std::string s = r.string(key);
     try {
-      hull =
-          std::make_shared<buoyancy::Hull>(load_hull(key == "file" ? (base_dir / s).string() : s));
+      vessel = load_vessel(key == "file" ? (base_dir / s).string() : s);
     } catch (const Error& e) {
       throw Error(file + ": " + r.path_of(key) + ": " + e.what());
     }
   }
   r.finish();
-  return hull;
+  return vessel;
 }
 
 // The hull with a point load m_L at r_L = (x_G, y_G, z_L) (hull frame) aboard: parallel-axis
@@ -153,8 +150,8 @@ buoyancy::Hull loaded_hull(const buoyancy::Hull& h, double m_load, double z_load
   return out;
 }
 
-VesselSpec read_vessel(const nlohmann::json& j, const std::string& file, const std::string& path,
-                       const std::filesystem::path& base_dir) {
+VesselSpec read_vessel_spec(const nlohmann::json& j, const std::string& file,
+                            const std::string& path, const std::filesystem::path& base_dir) {
   ObjectReader r(j, file, path);
   VesselSpec v;
   v.name = r.string("name");
@@ -175,7 +172,11 @@ VesselSpec read_vessel(const nlohmann::json& j, const std::string& file, const s
         r.fail(key,
                "not for a RAO-driven vessel (model \"rao\": a straight course at constant speed)");
   if (!r.has("hull")) r.fail("hull", "missing");
-  v.hull = read_hull_ref(j.at("hull"), file, r.path_of("hull"), base_dir);
+  {
+    VesselDesign d = read_hull_ref(j.at("hull"), file, r.path_of("hull"), base_dir);
+    v.hull = std::make_shared<buoyancy::Hull>(std::move(d.hull));
+    v.actuators = std::move(d.actuators);
+  }
   if (r.has("position_m")) {
     const auto& p = r.array("position_m");
     if (p.size() != 2 || !p[0].is_number() || !p[1].is_number())
@@ -253,8 +254,8 @@ VesselSpec read_vessel(const nlohmann::json& j, const std::string& file, const s
   }
   // a P/D command needs a controllable-pitch propeller, and must lie in its pitch_range
   {
-    const buoyancy::PropellerSpec* cpp = nullptr;
-    for (const auto& p : v.hull->propellers)
+    const PropellerSpec* cpp = nullptr;
+    for (const auto& p : v.actuators.propellers)
       if (p.controllable_pitch) cpp = &p;
     auto check_pitch = [&](const std::string& where, double pd) {
       if (!cpp)
@@ -274,7 +275,8 @@ VesselSpec read_vessel(const nlohmann::json& j, const std::string& file, const s
                     *v.schedule[i].pitch_ratio);
   }
   if (r.has("manoeuvre")) {
-    v.manoeuvre = read_manoeuvre(j.at("manoeuvre"), file, r.path_of("manoeuvre"), *v.hull);
+    v.manoeuvre =
+        read_manoeuvre(j.at("manoeuvre"), file, r.path_of("manoeuvre"), *v.hull, v.actuators);
     ControlCommand cmd;
     cmd.t_s = v.manoeuvre.start_s;
     if (v.manoeuvre.type == ManoeuvreType::kTurningCircle)
@@ -396,7 +398,7 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
   if (arr.empty()) r.fail("vessels", "needs at least one vessel");
   std::set<std::string> names;
   for (std::size_t i = 0; i < arr.size(); ++i) {
-    VesselSpec v = read_vessel(arr[i], file, index_path("vessels", i), base_dir);
+    VesselSpec v = read_vessel_spec(arr[i], file, index_path("vessels", i), base_dir);
     if (!names.insert(v.name).second)
       throw Error(file + ": " + index_path("vessels", i) + ".name: duplicate vessel name '" +
                   v.name + "'");

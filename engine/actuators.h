@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "buoyancy/hull.h"
+#include "engine/actuator_specs.h"
 
 namespace seaway::engine {
 
 /// What the helm asks for (the one command interface of the app and scenario schedules).
 struct Controls {
   double shaft_rpm = 0.0;    ///< fixed-pitch propellers: shaft speed [rev/min], < 0 astern
-  double pitch_ratio = NAN;  ///< controllable pitch: P/D command [-]; NaN = keep the hull's
+  double pitch_ratio = NAN;  ///< controllable pitch: P/D command [-]; NaN = hold the present P/D
   double rudder_rad = 0.0;   ///< rudder angle [rad], > 0 to port (turns to port)
 };
 
@@ -50,7 +51,8 @@ struct ActuatorForces {
 
 class Actuators {
  public:
-  explicit Actuators(const buoyancy::Hull& hull);
+  /// The actuators of specs on hull (its G is the moment centre); both must outlive this.
+  Actuators(const buoyancy::Hull& hull, const ActuatorSpecs& specs);
   /// Advances the actuator states by dt toward the commands.
   void update(const Controls& c, double dt);
   /// Puts the actuator states at the commands at once (within their limits).
@@ -67,9 +69,11 @@ class Actuators {
   const std::vector<PropellerState>& propellers() const { return props_; }
   const std::vector<RudderState>& rudders() const { return rudders_; }
   bool controllable_pitch() const;
+  const ActuatorSpecs& specs() const { return specs_; }
 
  private:
   const buoyancy::Hull& hull_;
+  const ActuatorSpecs& specs_;
   std::vector<PropellerState> props_;
   std::vector<RudderState> rudders_;
 };

@@ -130,7 +130,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     buoyancy::Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(v.speed_m_s, 0, 0);
     const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
-    const int vi = world.add_vessel(*v.hull, v.name, p, tw, db);
+    const int vi = world.add_vessel(*v.hull, v.actuators, v.name, p, tw, db);
     if (v.restraint.enabled) {
       // a carriage at the initial pose and speed along the initial heading, pulling with the
       // calm-water resistance at that speed (engine/restraint.h)

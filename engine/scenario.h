@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "buoyancy/hull.h"
+#include "engine/actuator_specs.h"
 #include "engine/schedule.h"
 #include "ocean/sea_state.h"
 
@@ -48,6 +49,7 @@ struct VesselSpec {
   std::string name;
   VesselModel model = VesselModel::kPhysics;
   std::shared_ptr<const buoyancy::Hull> hull;
+  ActuatorSpecs actuators;      ///< the hull file's propellers and rudders (none: empty)
   double x_m = 0.0, y_m = 0.0;  ///< G's horizontal position (east, north) [m]
   double heading_rad = 0.0;     ///< compass heading, clockwise from north [rad]
   double heel_rad = 0.0,

@@ -51,14 +51,15 @@ StepProfile& StepProfile::operator+=(const StepProfile& o) {
 // ---------------------------------------------------------------------------------------------
 // model
 
-VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions& opts,
+VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
+                     const WorldOptions& opts,
                      std::vector<std::unique_ptr<const ForceElement>> extra)
-    : VesselDef(h, std::move(n), opts, nullptr, 0.0, std::move(extra)) {}
+    : VesselDef(h, std::move(a), std::move(n), opts, nullptr, 0.0, std::move(extra)) {}
 
-VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions& opts,
-                     std::shared_ptr<const hydro::Database> db, double speed_m_s,
-                     std::vector<std::unique_ptr<const ForceElement>> extra)
-    : name(std::move(n)), hull(&h), panels(h) {
+VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
+                     const WorldOptions& opts, std::shared_ptr<const hydro::Database> db,
+                     double speed_m_s, std::vector<std::unique_ptr<const ForceElement>> extra)
+    : name(std::move(n)), hull(&h), actuators(std::move(a)), panels(h) {
   database = std::move(db);
   auto add = [&](std::unique_ptr<const ForceElement> e) {
     elements.push_back(std::move(e));
@@ -71,8 +72,8 @@ VesselDef::VesselDef(const buoyancy::Hull& h, std::string n, const WorldOptions&
   pressure = add(std::make_unique<PressureElement>());
   if (opts.panels.panel_drag) panel_drag = add(std::make_unique<PanelDragElement>());
   if (opts.panels.hull_damping) hull_damping = add(std::make_unique<HullDampingElement>(!with_db));
-  if (!h.propellers.empty()) add(std::make_unique<PropellerElement>());
-  if (!h.rudders.empty()) add(std::make_unique<RudderElement>());
+  if (!actuators.propellers.empty()) add(std::make_unique<PropellerElement>());
+  if (!actuators.rudders.empty()) add(std::make_unique<RudderElement>());
   add(std::make_unique<ExternalElement>());
   if (opts.added_mass_coriolis) add(std::make_unique<AddedMassCoriolisElement>());
   add(std::make_unique<GravityElement>(opts.gravity_m_s2));
@@ -115,7 +116,8 @@ struct Data::Bullet {
   }
 };
 
-VesselData::VesselData(const VesselDef& m) : panel_state(m.panels), actuators(*m.hull) {
+VesselData::VesselData(const VesselDef& m)
+    : panel_state(m.panels), actuators(*m.hull, m.actuators) {
   element_state.resize(m.elements.size());
   element_wrench.resize(m.elements.size());
   for (std::size_t k = 0; k < m.elements.size(); ++k)

@@ -1,8 +1,9 @@
 #pragma once
 // The engine as Model and Data (the MuJoCo split): Model is what a scenario defines and a step
-// only reads — the shared wave field, per-vessel models (hull, panel model, force elements,
-// added-mass preconditioner, collision shape) and the options; Data is what a step changes —
-// time, per-vessel state and scratch, and the Bullet world (kept private, in engine/step.cpp).
+// only reads — the shared wave field, per-vessel models (hull, actuator specs, panel model,
+// force elements, added-mass preconditioner, collision shape) and the options; Data is what a step
+// changes — time, per-vessel state and scratch, and the Bullet world (kept private, in
+// engine/step.cpp).
 //
 //   step(model, data) runs named stages in order, each timed into data.profile():
 //     1. sample_waves   vertices to the world, η, incident pressure, orbital velocity
@@ -28,6 +29,7 @@
 
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
+#include "engine/actuator_specs.h"
 #include "engine/actuators.h"
 #include "engine/force_element.h"
 #include "engine/plausibility.h"
@@ -93,11 +95,12 @@ struct StepProfile {
 /// One vessel's model: immutable once built.
 struct VesselDef {
   /// Builds the panel model, the standard force elements for opts (in this order:
-  /// pressure, panel_drag, hull_damping, propeller, rudder, external, added_mass_coriolis,
-  /// gravity — absent ones left out) plus `extra` (appended), the added mass (the hull's
-  /// constant A, then each element's contribute_added_mass in order) and the preconditioner.
-  VesselDef(const buoyancy::Hull& hull, std::string name, const WorldOptions& opts,
-            std::vector<std::unique_ptr<const ForceElement>> extra = {});
+  /// pressure, panel_drag, hull_damping, propeller (with propellers in actuators), rudder
+  /// (with rudders), external, added_mass_coriolis, gravity — absent ones left out) plus
+  /// `extra` (appended), the added mass (the hull's constant A, then each element's
+  /// contribute_added_mass in order) and the preconditioner. The actuators are copied.
+  VesselDef(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+            const WorldOptions& opts, std::vector<std::unique_ptr<const ForceElement>> extra = {});
   /// With a hydrodynamic database (nullptr: as above): the radiation and (when the database
   /// has scattered excitation) diffraction elements follow the standard ones
   /// (engine/hydro_forces.h), at the forward speed speed_m_s, then (when the hull has a
@@ -106,12 +109,13 @@ struct VesselDef {
   /// is dropped (its quadratic part stays) and the per-panel pressure drag acts on the steady
   /// forward flow only (PanelModel::steady_pressure_drag; in full with
   /// opts.database_pressure_drag).
-  VesselDef(const buoyancy::Hull& hull, std::string name, const WorldOptions& opts,
-            std::shared_ptr<const hydro::Database> database, double speed_m_s,
-            std::vector<std::unique_ptr<const ForceElement>> extra = {});
+  VesselDef(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+            const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
+            double speed_m_s, std::vector<std::unique_ptr<const ForceElement>> extra = {});
   std::shared_ptr<const hydro::Database> database;  ///< nullptr: constant estimates
   std::string name;
   const buoyancy::Hull* hull = nullptr;  ///< must outlive the model
+  ActuatorSpecs actuators;               ///< its propellers and rudders (none: empty)
   buoyancy::PanelModel panels;
   std::vector<std::unique_ptr<const ForceElement>> elements;
   Matrix6d mass = Matrix6d::Zero();          ///< M_RB about G, body axes

@@ -44,6 +44,11 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
 
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
                              const TowingOptions& o) {
+  return run_towing_case(hull, ActuatorSpecs{}, c, o);
+}
+
+TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
+                             const TowingCase& c, const TowingOptions& o) {
   const double g = 9.81;
   const double rho = c.density_kg_m3 > 0.0 ? c.density_kg_m3 : hull.water_density_kg_m3;
   const double k = ocean::wavenumber(c.omega_rad_s);
@@ -80,7 +85,7 @@ TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
   buoyancy::Twist t0;
   t0.v_WB = Eigen::Vector3d(c.speed_m_s, 0, 0);
   const auto db = hydro::load_database(hull);
-  const int v = world.add_vessel(hull, hull.name, p0, t0, db);
+  const int v = world.add_vessel(hull, actuators, hull.name, p0, t0, db);
   const Restraint rs = towing_restraint(hull, we, o, c.speed_m_s, db.get());
   const double U = c.speed_m_s;
   // the carriage also pulls with the calm-water resistance at U (feed-forward), so the soft

@@ -12,6 +12,7 @@
 #include <array>
 
 #include "buoyancy/hull.h"
+#include "engine/actuator_specs.h"
 #include "engine/restraint.h"
 #include "hydro/database.h"
 
@@ -62,8 +63,12 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
 /// runner adds it to a vessel's `restraint` the same way (engine/runner.cpp, engine/metrics.cpp).
 double speed_yaw_stiffness(const hydro::Database* db, double speed_m_s);
 
-/// Runs one case. Throws seaway::Error on ω_e ≤ 0.
+/// Runs one case with the hull alone (no propeller or rudder). Throws seaway::Error on
+/// ω_e ≤ 0.
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
                              const TowingOptions& opts = {});
+/// The same with the vessel's actuators aboard (at rest: shaft stopped, rudder amidships).
+TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
+                             const TowingCase& c, const TowingOptions& opts = {});
 
 }  // namespace seaway::engine

@@ -20,21 +20,26 @@ World::World(std::shared_ptr<const ocean::WaveField> field, const WorldOptions& 
 
 World::~World() = default;
 
-int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
-  Model& m = impl_->model;
-  m.vessels.push_back(std::make_shared<const VesselDef>(hull, name, m.options));
-  impl_->data.add_vessel(m, m.vessels.size() - 1, pose, twist);
-  return static_cast<int>(m.vessels.size() - 1);
+int World::add_vessel(const VesselDesign& vessel, const std::string& name,
+                      const buoyancy::Pose& pose, const buoyancy::Twist& twist,
+                      std::shared_ptr<const hydro::Database> database) {
+  return add_vessel(vessel.hull, vessel.actuators, name, pose, twist, std::move(database));
 }
 
 int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
                       const buoyancy::Pose& pose, const buoyancy::Twist& twist,
                       std::shared_ptr<const hydro::Database> database) {
+  return add_vessel(hull, ActuatorSpecs{}, name, pose, twist, std::move(database));
+}
+
+int World::add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
+                      const std::string& name, const buoyancy::Pose& pose,
+                      const buoyancy::Twist& twist,
+                      std::shared_ptr<const hydro::Database> database) {
   Model& m = impl_->model;
   const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
   m.vessels.push_back(
-      std::make_shared<const VesselDef>(hull, name, m.options, std::move(database), U));
+      std::make_shared<const VesselDef>(hull, actuators, name, m.options, std::move(database), U));
   impl_->data.add_vessel(m, m.vessels.size() - 1, pose, twist);
   return static_cast<int>(m.vessels.size() - 1);
 }

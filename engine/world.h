@@ -37,6 +37,7 @@
 #include "buoyancy/panel_forces.h"
 #include "engine/actuators.h"
 #include "engine/step.h"
+#include "engine/vessel_design.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::engine {
@@ -48,14 +49,23 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  /// Adds a vessel with G at pose, moving with twist; returns its index. The hull must outlive
-  /// the world.
+  /// Adds a vessel of this design (engine/vessel_design.h: its hull and its actuators) with G
+  /// at pose, moving with twist; returns its index. The hull must outlive the world (the
+  /// actuator specs are copied into the model). With the hull's hydrodynamic database (nullptr:
+  /// none, the hull's constant estimates): radiation and diffraction force elements
+  /// (engine/hydro_forces.h) at the forward speed of twist along the body x.
+  int add_vessel(const VesselDesign& vessel, const std::string& name, const buoyancy::Pose& pose,
+                 const buoyancy::Twist& twist = {},
+                 std::shared_ptr<const hydro::Database> database = nullptr);
+  /// The same with the hull and its actuators apart (e.g. a scenario's loaded hull).
+  int add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
+                 const std::string& name, const buoyancy::Pose& pose,
+                 const buoyancy::Twist& twist = {},
+                 std::shared_ptr<const hydro::Database> database = nullptr);
+  /// A hull without actuators: no propeller or rudder (a barge, a buoy, a towed model).
   int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {});
-  /// With the hull's hydrodynamic database (nullptr: as above): radiation and diffraction
-  /// force elements (engine/hydro_forces.h) at the forward speed of twist along the body x.
-  int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist, std::shared_ptr<const hydro::Database> database);
+                 const buoyancy::Twist& twist = {},
+                 std::shared_ptr<const hydro::Database> database = nullptr);
   std::size_t vessel_count() const;
   const std::string& vessel_name(int i) const;
   const buoyancy::Hull& hull(int i) const;

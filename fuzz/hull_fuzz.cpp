@@ -1,5 +1,6 @@
-// libFuzzer target for hull JSON files (buoyancy/hull.h read_hull: generators, mesh
-// references, mass properties, damping). Every input ends in a Hull or a seaway::Error.
+// libFuzzer target for hull JSON files (config/hull_json.h read_vessel: generators, mesh
+// references, mass properties, damping, actuators). Every input ends in a VesselDesign or a
+// seaway::Error.
 #include <cstddef>
 #include <cstdint>
 
@@ -12,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const auto j = seaway::config::parse_json(seaway::fuzz::bytes(data, size), "fuzz.json");
-    (void)seaway::config::read_hull(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls");
+    (void)seaway::config::read_vessel(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls");
   } catch (const seaway::Error&) {
   }
   return 0;

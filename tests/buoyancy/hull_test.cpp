@@ -69,10 +69,9 @@ TEST(Hull, BoxBargeFromFileMatchesAnalyticHydrostatics) {
   EXPECT_NEAR(s.gm_t_m, 1 + 100.0 / 24 - 2.5, 1e-9);
 }
 
-TEST(Hull, ShipHasActuatorsAndVisualMesh) {
+TEST(Hull, ShipHasVisualMesh) {
+  // (its propeller and rudder: tests/config/vessel_json_test.cpp)
   const Hull h = config::load_hull("ship120");
-  EXPECT_EQ(h.propellers.size(), 1u);
-  EXPECT_EQ(h.rudders.size(), 1u);
   EXPECT_TRUE(fs::exists(h.visual_mesh_file));
   const auto ext = h.extent_m();
   EXPECT_NEAR(ext.x(), 120, 1e-6);

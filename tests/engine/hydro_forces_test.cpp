@@ -128,7 +128,7 @@ TEST(HydroForces, AddedMassIsAInfinity) {
   const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
-  const VesselDef def(hull, "hemi", WorldOptions{}, db, 0.0);
+  const VesselDef def(hull, {}, "hemi", WorldOptions{}, db, 0.0);
   ASSERT_GE(def.radiation, 0);
   ASSERT_GE(def.diffraction, 0);
   // Hulme: A33(∞) = 0.5 ρ (2/3) π a³

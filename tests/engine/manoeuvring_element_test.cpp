@@ -26,7 +26,8 @@ namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct Ship {
-  buoyancy::Hull hull = config::load_hull("ship120");
+  VesselDesign vessel = config::load_vessel("ship120");
+  const buoyancy::Hull& hull = vessel.hull;
   std::shared_ptr<const hydro::Database> db =
       std::make_shared<const hydro::Database>(*config::load_hydrodynamics(hull));
 };
@@ -34,7 +35,7 @@ struct Ship {
 // The radiation + manoeuvring wrench (body axes, about G) after 400 s at a constant ν'.
 Vector6d settled_wrench(const Ship& s, double U, const Vector6d& nu_prime) {
   WorldOptions opts;
-  const VesselDef def(s.hull, "ship120", opts, s.db, U);
+  const VesselDef def(s.hull, s.vessel.actuators, "ship120", opts, s.db, U);
   VesselData data(def);
   std::vector<int> idx;
   for (int k = 0; k < int(def.elements.size()); ++k) {
@@ -89,7 +90,7 @@ TEST(ManoeuvringElement, SteadyDriftAndTurnGetTheHullsTotalDerivatives) {
   // is part of the radiation force the engine applies (engine/hydro_forces.h)
   Vector6d turn = Vector6d::Zero();
   turn(5) = 0.01;
-  const VesselDef def(s.hull, "ship120", WorldOptions{}, s.db, U);
+  const VesselDef def(s.hull, s.vessel.actuators, "ship120", WorldOptions{}, s.db, U);
   Vector6d a_g = Vector6d::Zero();
   a_g(1) = U * turn(5);
   const Vector6d ft = settled_wrench(s, U, turn) - (def.added_mass - s.hull.added_mass) * a_g;

@@ -97,16 +97,16 @@ TEST(ScenarioTraffic, HullPitchKeysAreValidated) {
                    "max_rpm": 300}]})");
   auto err = [&](const nlohmann::json& j) -> std::string {
     try {
-      config::read_hull(j, "h.json", ".");
+      config::read_vessel(j, "h.json", ".");
     } catch (const Error& e) {
       return e.what();
     }
     return "(no error)";
   };
   {
-    const buoyancy::Hull hull = config::read_hull(h, "h.json", ".");
-    EXPECT_FALSE(hull.propellers[0].controllable_pitch);
-    EXPECT_FALSE(Actuators(hull).controllable_pitch());
+    const VesselDesign v = config::read_vessel(h, "h.json", ".");
+    EXPECT_FALSE(v.actuators.propellers[0].controllable_pitch);
+    EXPECT_FALSE(Actuators(v.hull, v.actuators).controllable_pitch());
   }
   nlohmann::json j = h;
   j["actuators"][0]["pitch_range"] = {0.6, 1.2};
@@ -117,18 +117,18 @@ TEST(ScenarioTraffic, HullPitchKeysAreValidated) {
   EXPECT_NE(err(j).find("pitch_ratio: the initial P/D must lie in pitch_range"), std::string::npos)
       << err(j);
   j["actuators"][0]["pitch_ratio"] = 1.0;
-  const buoyancy::Hull cpp = config::read_hull(j, "h.json", ".");
-  EXPECT_TRUE(cpp.propellers[0].controllable_pitch);
-  EXPECT_DOUBLE_EQ(cpp.propellers[0].min_pitch_ratio, 0.6);
-  EXPECT_DOUBLE_EQ(cpp.propellers[0].max_pitch_ratio, 1.2);
-  EXPECT_TRUE(Actuators(cpp).controllable_pitch());
+  const VesselDesign cpp = config::read_vessel(j, "h.json", ".");
+  EXPECT_TRUE(cpp.actuators.propellers[0].controllable_pitch);
+  EXPECT_DOUBLE_EQ(cpp.actuators.propellers[0].min_pitch_ratio, 0.6);
+  EXPECT_DOUBLE_EQ(cpp.actuators.propellers[0].max_pitch_ratio, 1.2);
+  EXPECT_TRUE(Actuators(cpp.hull, cpp.actuators).controllable_pitch());
   j["actuators"][0]["pitch_range"] = {0.2, 1.2};
   EXPECT_NE(err(j).find("must satisfy 0.5 <= min < max <= 1.4"), std::string::npos) << err(j);
   // the actuator clamps a command to the range and moves at pitch_rate_per_s
   j["actuators"][0]["pitch_range"] = {0.6, 1.2};
   j["actuators"][0]["pitch_rate_per_s"] = 0.1;
-  const buoyancy::Hull fast = config::read_hull(j, "h.json", ".");
-  Actuators act(fast);
+  const VesselDesign fast = config::read_vessel(j, "h.json", ".");
+  Actuators act(fast.hull, fast.actuators);
   Controls c;
   c.shaft_rpm = 200;
   c.pitch_ratio = 3.0;

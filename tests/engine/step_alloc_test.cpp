@@ -28,7 +28,8 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
   s.spreading_s = 5;
   s.seed = 3;
   auto field = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  const buoyancy::Hull hull = config::load_hull("ship120");
+  const VesselDesign ship = config::load_vessel("ship120");
+  const buoyancy::Hull& hull = ship.hull;
   ThreadPool pool(2);
   for (bool parallel : {false, true}) {
     for (bool coriolis : {false, true}) {
@@ -40,9 +41,9 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
       p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 6.0);
       buoyancy::Twist tw;
       tw.v_WB = Eigen::Vector3d(6, 0, 0);
-      w.add_vessel(hull, "a", p, tw);
+      w.add_vessel(ship, "a", p, tw);
       p.p_WB.x() = 400;
-      w.add_vessel(hull, "b", p, tw);
+      w.add_vessel(ship, "b", p, tw);
       Controls c;
       c.shaft_rpm = 120;
       c.rudder_rad = 0.2;
