@@ -22,7 +22,9 @@ double ittc57_friction_coefficient(double reynolds);
 /// relative to the water v_rel = v_panel − u_wave [m/s]:
 ///   F_p = −A [C_L v_n + ½ ρ C_D |v_n| v_n] n,  C_D = cd_pressure if v_n > 0 else cd_suction,
 ///   F_f = −½ ρ C_F (1 + k) A |v_t| v_t,        v_n = v_rel·n, v_t = v_rel − v_n n.
-/// pressure_drag and friction receive the two parts [N].
+/// pressure_drag and friction receive the two parts [N]. The panel forces' stage 3 evaluates
+/// the same formulas vectorised (buoyancy/piece_kernel.inc); these scalar functions are the
+/// reference it is tested against (PanelForces.WholeTriangleKernelMatchesPerTriangleSums).
 /// The pressure-drag part of panel_drag alone, for the normal relative velocity v_n [N].
 inline Eigen::Vector3d panel_pressure_drag(const PanelDragCoefficients& c, double rho,
                                            double area_m2, const Eigen::Vector3d& n, double vn) {
