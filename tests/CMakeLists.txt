@@ -4,6 +4,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# One precompiled header for every test executable (GoogleTest, Eigen, nlohmann-json and the
+# standard headers most tests include): parsing them was half of a test's compile time.
+set(test_defs
+  SEAWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SEAWAY_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/assets/reference"
+  SEAWAY_BINARY="$<TARGET_FILE:seaway>")
+add_library(seaway_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
+target_link_libraries(seaway_test_pch PRIVATE seaway_apps GTest::gtest)
+target_compile_definitions(seaway_test_pch PRIVATE ${test_defs})
+# GCC 12 reports false -Wstringop-overflow and -Warray-bounds inside std::char_traits
+# (std::string at -O3, the family of GCC bug 105329) in some tests once those headers come
+# through the precompiled header; the asan preset checks the tests' bounds for real.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(test_opts -Wno-stringop-overflow -Wno-array-bounds)
+endif()
+target_compile_options(seaway_test_pch PRIVATE ${test_opts})
+target_precompile_headers(seaway_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
+  <algorithm> <cmath> <cstdio> <cstdlib> <filesystem> <fstream> <functional> <map> <memory>
+  <sstream> <string> <vector>)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
@@ -12,10 +32,9 @@ foreach(src ${test_srcs})
   add_executable(${target} ${src})
   add_dependencies(${target} seaway)  # CLI tests run the built binary
   target_link_libraries(${target} PRIVATE seaway_apps GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE
-    SEAWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SEAWAY_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/assets/reference"
-    SEAWAY_BINARY="$<TARGET_FILE:seaway>")
+  target_compile_definitions(${target} PRIVATE ${test_defs})
+  target_compile_options(${target} PRIVATE ${test_opts})
+  target_precompile_headers(${target} REUSE_FROM seaway_test_pch)
   file(STRINGS ${src} label_line REGEX "^// ctest-labels:" LIMIT_COUNT 1)
   set(labels unit)
   if(label_line)
