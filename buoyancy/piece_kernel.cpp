@@ -59,10 +59,7 @@ inline double lane(const V& a, int i) { return a.l[i]; }
 }  // namespace
 
 void integrate_whole_portable(const WholeTriangles& in, WholeTriangleSums& out) {
-  if (in.with_drag)
-    whole_triangles<true>(in, out);
-  else
-    whole_triangles<false>(in, out);
+  integrate_lanes(in, out);
 }
 
 void integrate_whole(const WholeTriangles& in, WholeTriangleSums& out, bool simd) {

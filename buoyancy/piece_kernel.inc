@@ -88,3 +88,10 @@ void whole_triangles(const WholeTriangles& in, WholeTriangleSums& out) {
   out.area = reduce(area);
   out.volume = reduce(volume);
 }
+
+inline void integrate_lanes(const WholeTriangles& in, WholeTriangleSums& out) {
+  if (in.with_drag)
+    whole_triangles<true>(in, out);
+  else
+    whole_triangles<false>(in, out);
+}

@@ -38,10 +38,7 @@ inline double lane(const V& a, int i) {
 }  // namespace
 
 void integrate_whole_avx2(const WholeTriangles& in, WholeTriangleSums& out) {
-  if (in.with_drag)
-    whole_triangles<true>(in, out);
-  else
-    whole_triangles<false>(in, out);
+  integrate_lanes(in, out);
 }
 
 }  // namespace seaway::buoyancy::detail

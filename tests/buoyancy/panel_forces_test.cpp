@@ -218,17 +218,22 @@ TEST(PanelForces, FiniteDepthMatchesFieldPressure) {
 namespace seaway::buoyancy {
 namespace {
 
-// The vectorised float kernel against the double-precision std:: loop, and that against the
-// field's own scalar pressure/velocity queries, in a 32-component spread deep-water sea.
-TEST(PanelForces, FastKinematicsMatchesDoublePrecision) {
+// A 32-component JONSWAP sea, Hs 3 m, Tp 9 s, spread (s = 10), deep water.
+ocean::WaveField spread_sea(int seed) {
   ocean::SeaStateSpec sp;
   sp.type = ocean::SeaType::kJonswap;
   sp.hs_m = 3;
   sp.tp_s = 9;
   sp.spreading_s = 10;
   sp.components = 32;
-  sp.seed = 3;
-  const ocean::WaveField f = ocean::build_wave_field(sp);
+  sp.seed = std::uint64_t(seed);
+  return ocean::build_wave_field(sp);
+}
+
+// The vectorised float kernel against the double-precision std:: loop, and that against the
+// field's own scalar pressure/velocity queries, in a 32-component spread deep-water sea.
+TEST(PanelForces, FastKinematicsMatchesDoublePrecision) {
+  const ocean::WaveField f = spread_sea(3);
   double suma = 0;
   for (const auto& c : f.components()) suma += c.amplitude_m;
   const Hull h = box_hull(60, 12, 10, 40, 8, 8, 5.0);
@@ -267,14 +272,7 @@ namespace {
 // p linear, volume −(e_z·an) Σd/3, area, and the per-panel drag of buoyancy/damping.h at the
 // centroid; a moving, heeled box in a 32-component sea, with and without the steady-flow drag.
 TEST(PanelForces, WholeTriangleKernelMatchesPerTriangleSums) {
-  ocean::SeaStateSpec sp;
-  sp.type = ocean::SeaType::kJonswap;
-  sp.hs_m = 3;
-  sp.tp_s = 9;
-  sp.spreading_s = 10;
-  sp.components = 32;
-  sp.seed = 5;
-  const ocean::WaveField f = ocean::build_wave_field(sp);
+  const ocean::WaveField f = spread_sea(5);
   Hull h = box_hull(60, 12, 10, 40, 8, 8, 5.0);
   h.drag.linear_pressure_pa_s_m = 30.0;
   for (bool steady : {false, true}) {

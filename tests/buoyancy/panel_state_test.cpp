@@ -36,7 +36,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace seaway::buoyancy {
 namespace {
 
-ocean::WaveField sea() {
+ocean::SeaStateSpec sea_spec() {
   ocean::SeaStateSpec s;
   s.type = ocean::SeaType::kJonswap;
   s.hs_m = 3;
@@ -44,8 +44,9 @@ ocean::WaveField sea() {
   s.spreading_s = 10;
   s.components = 32;
   s.seed = 5;
-  return ocean::build_wave_field(s);
+  return s;
 }
+ocean::WaveField sea() { return ocean::build_wave_field(sea_spec()); }
 
 TEST(PanelState, EvaluationAllocatesNothing) {
 #ifndef SEAWAY_COUNT_ALLOCATIONS
@@ -124,13 +125,7 @@ namespace {
 TEST(PanelState, BoundFromTheLastSampleChangesNothing) {
   const Hull hull = config::load_hull("ship120");
   const PanelModel m(hull);
-  ocean::SeaStateSpec spec;
-  spec.type = ocean::SeaType::kJonswap;
-  spec.hs_m = 3;
-  spec.tp_s = 9;
-  spec.spreading_s = 10;
-  spec.components = 32;
-  spec.seed = 5;
+  ocean::SeaStateSpec spec = sea_spec();
   spec.ramp_s = 20;
   const ocean::WaveField ramped = ocean::build_wave_field(spec);
   spec.ramp_s = 0;
