@@ -695,16 +695,19 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       if (phase) {
         g.cmd(std::string("set ylabel '") + kRaoDofNames[d] +
               " phase lead over the wave at the CG [deg]'");
-        g.cmd("set grid; set key outside right top; set yrange [-180:180]; set ytics 45");
+        g.cmd(
+            "set grid; set key below center horizontal maxcols 3 font ',9'; set yrange [-180:180]; "
+            "set ytics 45");
       } else {
         g.cmd(std::string("set ylabel '") + ylabels[d] + "'");
         // at least 0–0.1 on the axis, so numerical noise is not blown up
-        g.cmd("set grid; set key outside right top; set yrange [0:0.1<*]");
+        g.cmd(
+            "set grid; set key below center horizontal maxcols 3 font ',9'; set yrange [0:0.1<*]");
       }
       g.cmd(plot);
       const auto file =
           dir / (std::string(phase ? "rao_phase_" : "rao_") + kRaoDofNames[d] + ".png");
-      g.render_png(file, 1100, 600);
+      g.render_png(file, 1100, 720);
       files.push_back(file);
     }
   for (const auto& f : write_case_plots(dir, rs, title, exp)) files.push_back(f);
