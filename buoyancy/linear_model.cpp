@@ -38,8 +38,10 @@ LinearModel::LinearModel(const Hull& hull, double speed, const LinearModelOption
   fo.density_kg_m3 = rho_;
   fo.gravity_m_s2 = opts.gravity_m_s2;
   const ocean::WaveField calm({}, fo);
-  PanelModel model(hull);
-  model.steady_pressure_drag = opts.steady_pressure_drag;
+  auto panels = std::make_shared<PanelModel>(hull);
+  panels->steady_pressure_drag = opts.steady_pressure_drag;
+  panels_ = panels;
+  const PanelModel& model = *panels_;
   PanelState state(model);
   Pose pose;
   pose.p_WB = pose_WB_.translation();
@@ -120,8 +122,7 @@ Vector6c LinearModel::excitation(double omega, double mu) const {
   const Eigen::Vector3d G = pose_WB_.translation();
   c.phase_rad = -k * (std::cos(mu) * G.x() + std::sin(mu) * G.y());
   const ocean::WaveField wave({c}, fo), calm({}, fo);
-  PanelModel model(hull_);
-  model.steady_pressure_drag = opts_.steady_pressure_drag;
+  const PanelModel& model = *panels_;
   PanelState state(model);
   const double we = encounter_frequency(omega, mu);
   Twist tw;

@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 #include <complex>
 #include <limits>
+#include <memory>
 
 #include "buoyancy/hull.h"
 #include "buoyancy/hydrostatics.h"
@@ -38,6 +39,8 @@ struct LinearModelOptions {
   /// (PanelModel::steady_pressure_drag: a hull with a database, as the time domain applies it).
   bool steady_pressure_drag = false;
 };
+
+struct PanelModel;  // buoyancy/panel_forces.h
 
 class LinearModel {
  public:
@@ -63,6 +66,9 @@ class LinearModel {
 
  private:
   const Hull& hull_;
+  /// The hull's panels, built once (immutable, shared by copies; excitation() is called per
+  /// frequency and heading, from several threads at once)
+  std::shared_ptr<const PanelModel> panels_;
   LinearModelOptions opts_;
   double rho_, U_;
   Matrix6d M_, A_, B_, C_;

@@ -26,10 +26,12 @@ PanelModel::PanelModel(const Hull& h) : hull(&h) {
   waterline_length_m = std::max(h.extent_m().x(), 1e-3);
   const std::size_t nt = triangles.size();
   triangle_stride = (nt + 3) / 4 * 4;
-  triangle_rows.assign(std::size_t(detail::kTriangleRows) * triangle_stride, 0.0);
+  triangle_rows.resize(std::size_t(detail::kTriangleRows) * triangle_stride);
   auto row = [&](int r, std::size_t t) -> double& {
     return triangle_rows[r * triangle_stride + t];
   };
+  for (int r = 0; r < detail::kTriangleRows; ++r)  // the padding lanes: nothing
+    for (std::size_t t = nt; t < triangle_stride; ++t) row(r, t) = 0.0;
   for (std::size_t t = 0; t < nt; ++t) {
     for (int v = 0; v < 3; ++v)
       for (int c = 0; c < 3; ++c) row(detail::kQ0x + 3 * v + c, t) = vertices_B[triangles[t][v]][c];
@@ -53,11 +55,15 @@ PanelState::PanelState(const PanelModel& m) {
   order.resize(nv);
   eta_max.resize(nv);
   for (auto* v : {&last.eta_unramped, &last.x, &last.y}) v->resize(nv);
-  triangle_state.assign(std::size_t(detail::kStateRows) * m.triangle_stride, 0.0);
+  // rows written by every clip_panels before they are read, but for the padding lanes
+  const std::size_t st = m.triangle_stride;
+  triangle_state.resize(std::size_t(detail::kStateRows) * st);
+  for (int r = 0; r < detail::kStateRows; ++r)
+    for (std::size_t t = m.triangles.size(); t < st; ++t) triangle_state[r * st + t] = 0.0;
   // a triangle is clipped into at most 2 pieces
   clipped_stride = (2 * m.triangles.size() + 3) / 4 * 4;
-  clipped_rows.assign(std::size_t(detail::kTriangleRows) * clipped_stride, 0.0);
-  clipped_state.assign(std::size_t(detail::kStateRows) * clipped_stride, 0.0);
+  clipped_rows.resize(std::size_t(detail::kTriangleRows) * clipped_stride);
+  clipped_state.resize(std::size_t(detail::kStateRows) * clipped_stride);
 }
 
 void sample_waves(const PanelModel& m, PanelState& s, const ocean::WaveField& field, double t,
@@ -264,9 +270,11 @@ void clip_panels(const PanelModel& m, PanelState& s) {
       cstate[detail::kDepthSum * cs + nc] = some ? dsum : 0.0;
     }
   }
-  // the lanes past the last piece add nothing
-  for (std::size_t k = nc; k < (nc + 3) / 4 * 4; ++k)
-    for (int r = detail::kMask; r <= detail::kDepthSum; ++r) cstate[r * cs + k] = 0.0;
+  // the lanes past the last piece add nothing (and read nothing left uninitialised)
+  for (std::size_t k = nc; k < (nc + 3) / 4 * 4; ++k) {
+    for (int r = 0; r < detail::kTriangleRows; ++r) crow[r * cs + k] = 0.0;
+    for (int r = 0; r < detail::kStateRows; ++r) cstate[r * cs + k] = 0.0;
+  }
   s.n_whole = nw;
   s.n_clipped = nc;
 }

@@ -26,6 +26,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "buoyancy/clipping.h"
@@ -33,6 +35,30 @@
 #include "ocean/wave_field.h"
 
 namespace seaway::buoyancy {
+
+/// An allocator whose value-initialising construct leaves a double uninitialised, for buffers
+/// that are always written before they are read: a state built per query (the linear model's
+/// excitation builds one per frequency) then costs no zeroing of megabytes.
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() noexcept = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+/// Rows of doubles (structure of arrays), uninitialised on resize.
+using RowBuffer = std::vector<double, UninitialisedAllocator<double>>;
 
 /// Position and orientation of the body frame B (origin at G) in the world.
 struct Pose {
@@ -107,7 +133,7 @@ struct PanelModel {
   /// The same triangles as structure of arrays for the vectorised stage 3 (buoyancy/
   /// piece_kernel.h): row r (detail::TriangleRow) of triangle t at
   /// triangle_rows[r * triangle_stride + t]; the stride is the triangle count rounded up to 4.
-  std::vector<double> triangle_rows;
+  RowBuffer triangle_rows;
   std::size_t triangle_stride = 0;
 };
 
@@ -174,12 +200,12 @@ struct PanelState {
   std::vector<double> eta_max;  ///< per vertex: the bound on η this sample [m]
   // per triangle (stage 2): whole submerged triangles' vertex values beside the model's
   // triangle_rows (detail::TriangleStateRow rows, the model's stride; 0 unless whole)
-  std::vector<double> triangle_state;
+  RowBuffer triangle_state;
   std::size_t n_whole = 0;  ///< whole submerged triangles
   // the pieces of the partly submerged triangles as triangles of their own, in the same rows
   // (clipped_rows: detail::TriangleRow, clipped_state: detail::TriangleStateRow; stride
   // clipped_stride; the lanes past n_clipped up to a multiple of 4 have mask 0)
-  std::vector<double> clipped_rows, clipped_state;
+  RowBuffer clipped_rows, clipped_state;
   std::size_t clipped_stride = 0;
   std::size_t n_clipped = 0;
   // stage 3 of the current sample (integrate_pieces computes it once per sample)
