@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
+#include "bench/ship120_fixture.h"
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
 #include "config/hull_json.h"
@@ -31,26 +32,10 @@ using namespace seaway;
 
 constexpr double kDt = 1.0 / 200.0;
 
-std::shared_ptr<const ocean::WaveField> sea32() {
-  static const auto f = [] {
-    ocean::SeaStateSpec s;
-    s.type = ocean::SeaType::kJonswap;
-    s.hs_m = 3.0;
-    s.tp_s = 9.0;
-    s.gamma = 3.3;
-    s.spreading_s = 10.0;
-    s.components = 32;
-    s.seed = 11;
-    return std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  }();
-  return f;
-}
+std::shared_ptr<const ocean::WaveField> sea32() { return bench::jonswap32(); }
 
-const engine::VesselDesign& ship_vessel() {
-  static const engine::VesselDesign v = config::load_vessel("ship120");
-  return v;
-}
-const buoyancy::Hull& ship() { return ship_vessel().hull; }
+const engine::VesselDesign& ship_vessel() { return bench::ship120_vessel(); }
+const buoyancy::Hull& ship() { return bench::ship120(); }
 
 void EngineWorld_baseline_panel_forces(benchmark::State& st) {
   buoyancy::PanelModel m(ship());

@@ -5,6 +5,7 @@
 // from the scalar WaveField::pressure() (which recomputes η) — the naive way.
 #include <benchmark/benchmark.h>
 
+#include "bench/ship120_fixture.h"
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
 #include "config/hull_json.h"
@@ -23,16 +24,8 @@ struct Setup {
   Pose pose;
   Twist twist;
   Setup() {
-    hull = config::load_hull("ship120");
-    ocean::SeaStateSpec s;
-    s.type = ocean::SeaType::kJonswap;
-    s.hs_m = 3.0;
-    s.tp_s = 9.0;
-    s.gamma = 3.3;
-    s.spreading_s = 10.0;
-    s.components = 32;
-    s.seed = 11;
-    field = ocean::build_wave_field(s);
+    hull = bench::ship120();
+    field = *bench::jonswap32();
     model = new PanelModel(hull);
     state = new PanelState(*model);
     // floating at its design draft (keel at −6 m), heading east, 6 m/s

@@ -23,20 +23,7 @@ using namespace seaway;
 
 constexpr double kDt = 1.0 / 200.0;
 
-std::shared_ptr<const ocean::WaveField> sea() {
-  static const auto f = [] {
-    ocean::SeaStateSpec s;
-    s.type = ocean::SeaType::kJonswap;
-    s.hs_m = 3.0;
-    s.tp_s = 9.0;
-    s.gamma = 3.3;
-    s.spreading_s = 10.0;
-    s.components = 32;
-    s.seed = 11;
-    return std::make_shared<const ocean::WaveField>(ocean::build_wave_field(s));
-  }();
-  return f;
-}
+std::shared_ptr<const ocean::WaveField> sea() { return bench::jonswap32(); }
 
 const buoyancy::Hull& ship() { return bench::ship120(); }
 std::shared_ptr<const hydro::Database> database() { return bench::ship120_database(); }
