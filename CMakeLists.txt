@@ -30,6 +30,11 @@ endif()
 if(SEAWAY_SANITIZE)
   add_compile_options(-fsanitize=${SEAWAY_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SEAWAY_SANITIZE})
+  # GCC 12 under -fsanitize at -O2 reports false -Wmaybe-uninitialized inside std::function
+  # (std::regex in apps/cmd_run.cpp); the sanitizers check initialisation at run time instead.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 if(SEAWAY_BUILD_FUZZ)
