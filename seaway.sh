@@ -11,7 +11,13 @@ preset="${SEAWAY_PRESET:-release}"
 
 "$here/scripts/install-deps.sh"
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset" -- -j"$(nproc)" >&2
+# the CLI alone for the main job and other commands (a newcomer's first run builds no tests or
+# benchmarks); everything — tests, benchmarks, sanitizer variants — for `test`
+if [ "${1:-}" = "test" ]; then
+  cmake --build --preset "$preset" -- -j"$(nproc)" >&2
+else
+  cmake --build --preset "$preset" --target seaway -- -j"$(nproc)" >&2
+fi
 bin="$here/build/$preset/apps/seaway"
 
 if [ "$#" -eq 0 ]; then

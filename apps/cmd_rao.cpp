@@ -25,7 +25,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/constants.h"
 
@@ -247,13 +246,13 @@ int cmd_rao(const std::vector<std::string>& args) {
       throw UsageError(
           "rao: --particulars describe no hull to simulate: add --no-physics, or give --hull");
   }
-  std::optional<buoyancy::Hull> hull;
-  engine::ActuatorSpecs actuators;  // aboard the towed hull, at rest
+  // the towed vessel: its hull, its actuators (aboard, at rest) and its hydrodynamic database
+  std::optional<engine::VesselDesign> vessel;
+  const buoyancy::Hull* hull = nullptr;
   if (!particulars) {
     const std::string name = a.given("hull") ? a.str("hull") : "wigley3";
-    engine::VesselDesign vessel = config::load_vessel(name);
-    hull = std::move(vessel.hull);
-    actuators = std::move(vessel.actuators);
+    vessel = config::load_vessel(name);
+    hull = &vessel->hull;
     hull_name = hull->name;
     // main particulars of the floating hull for the closed form: L, B of the mesh, T the
     // equilibrium draft, C_B = ∇/(L B T)
@@ -265,10 +264,10 @@ int cmd_rao(const std::vector<std::string>& args) {
                                             eq.hydrostatics.volume_m3 / (ext.x() * ext.y() * T)};
   }
   const double L = particulars->length_m;
-  // the hull's hydrodynamic database (through the loader apps/main.cpp installs): the physics
-  // (engine radiation/diffraction elements) and the linear model (hydro::LinearModel) both use
-  // it; without one, both use the hull file's constant estimates
-  const std::shared_ptr<const hydro::Database> db = hull ? hydro::load_database(*hull) : nullptr;
+  // the hull's hydrodynamic database (resolved with the vessel): the physics (engine
+  // radiation/diffraction elements) and the linear model (hydro::LinearModel) both use it;
+  // without one, both use the hull file's constant estimates
+  const std::shared_ptr<const hydro::Database> db = vessel ? vessel->database : nullptr;
   const std::string hydro_label =
       !hull ? std::string()
             : (db ? std::string(hydro::method_name(db->method)) + ": " + db->label
@@ -419,7 +418,7 @@ int cmd_rao(const std::vector<std::string>& args) {
           tc.mu_rad = mu;
           tc.omega_rad_s = r.c.omega_rad_s;
           tc.steepness = r.c.steepness;
-          const engine::TowingResult tr = engine::run_towing_case(*hull, actuators, tc);
+          const engine::TowingResult tr = engine::run_towing_case(*vessel, tc);
           for (int d = 0; d < 3; ++d) {
             r.physics.amp[d] = tr.amp[d];
             r.physics.phase_deg[d] = ocean::rad_to_deg(tr.phase_rad[d]);

@@ -51,68 +51,51 @@ DriveSim::DriveSim(const DriveOptions& opts)
 DriveSim::DriveSim(const engine::Scenario& scenario) : scenario_(scenario) {
   spec_ = scenario_.sea;
   field_ = engine::scenario_wave_field(scenario_);
-  substep_ = scenario_.time_step_s;
   rho_ = field_->options().density_kg_m3;
   g_ = engine::WorldOptions{}.gravity_m_s2;
   for (const engine::VesselSpec& v : scenario_.traffic)
-    traffic_.push_back({v.name, v.hull, Eigen::Vector2d(v.x_m, v.y_m), v.heading_rad, v.speed_m_s});
+    traffic_.push_back({v.name, v.hull, v.database, Eigen::Vector2d(v.x_m, v.y_m), v.heading_rad,
+                        v.speed_m_s});
   reset();
 }
 
-DriveSim::Vessel DriveSim::make_vessel(const engine::VesselSpec& spec) const {
+void DriveSim::add_vessel(const engine::VesselSpec& spec, bool spawned) {
+  sw_->add_vessel(spec);  // pose, speed, database, restraint, helm settled: as seaway run
   Vessel v;
   v.name = spec.name;
   v.hull = spec.hull;
   v.actuators = spec.actuators;
-  v.start = engine::initial_pose(spec, rho_, g_);
-  v.start_twist.v_WB = v.start.R_WB * Eigen::Vector3d(spec.speed_m_s, 0, 0);
-  v.start_controls = spec.controls;
-  v.commands = spec.schedule;
-  v.manoeuvre = spec.manoeuvre;
+  v.database = spec.database;
+  v.spawned = spawned;
   v.rest = rest_pose(*spec.hull, rho_, g_);
   const ocean::Attitude a_rest =
       ocean::attitude_of(ocean::heading_rotation(spec.heading_rad) * v.rest.R_att);
   v.rest_roll = a_rest.roll_rad;
   v.rest_pitch = a_rest.pitch_rad;
-  return v;
-}
-
-void DriveSim::add_to_world(Vessel& v) {
-  const int i = world_->add_vessel(*v.hull, v.actuators, v.name, v.start, v.start_twist);
-  helms_.emplace_back(v.start_controls, v.commands, v.manoeuvre,
-                      ocean::compass_heading_of(v.start.R_WB));
-  // already under way, as in seaway run
-  world_->set_controls_settled(i, helms_.back().settle(world_->time()));
+  vessels_.push_back(std::move(v));
 }
 
 void DriveSim::reset() {
-  engine::WorldOptions wo;
-  wo.substep_s = substep_;
-  wo.added_mass_coriolis = scenario_.added_mass_coriolis;
-  auto world = std::make_unique<engine::World>(field_, wo);
-  world_.swap(world);  // the old world goes before the spawned hulls it refers to
-  world.reset();
+  // the one scenario → World builder, on the sea drive shows (the scenario's, or the one set
+  // live); the physics vessels of the scenario, spawned ones dropped
+  engine::Scenario s = scenario_;
+  s.vessels.clear();
+  auto sw = std::make_unique<engine::ScenarioWorld>(s, field_);
+  sw_.swap(sw);  // the old world goes before the spawned hulls it refers to
+  sw.reset();
   vessels_.clear();
-  helms_.clear();
   for (auto& [key, e] : rao_) e.linear_since_s = -1e300;  // time restarts: no blend across it
   spawn_count_ = 0;
-  for (const engine::VesselSpec& s : scenario_.vessels) {
-    vessels_.push_back(make_vessel(s));
-    add_to_world(vessels_.back());
-  }
+  for (const engine::VesselSpec& v : scenario_.vessels) add_vessel(v, false);
   selected_ = 0;
 }
 
 void DriveSim::step(int n) {
-  for (int k = 0; k < n; ++k) {
-    engine::helm_command(*world_, helms_);  // the helm stage, as in seaway run
-    world_->step();
-    engine::helm_observe(*world_, helms_);
-  }
-  for (auto& [key, e] : rao_) (void)rao_for(e.hull);  // a linear model that arrived blends in now
+  for (int k = 0; k < n; ++k) sw_->step();  // the helm stage around the step, as in seaway run
+  for (auto& [key, e] : rao_) (void)rao_for(e.hull, e.database);  // a linear model that arrived blends in now
 }
 
-double DriveSim::time() const { return world_->time(); }
+double DriveSim::time() const { return sw_->world().time(); }
 
 void DriveSim::select(std::size_t i) {
   if (i >= vessels_.size()) throw Error("drive: no vessel " + std::to_string(i));
@@ -125,9 +108,10 @@ void DriveSim::select_next(int direction) {
 }
 
 std::size_t DriveSim::spawn(const std::string& hull_name) {
+  // the design as every reader gives it: hull, actuators and hydrodynamic database
   engine::VesselDesign design = config::load_vessel(hull_name);
   auto hull = std::make_shared<const buoyancy::Hull>(std::move(design.hull));
-  const engine::VesselState s = world_->state(int(selected_));
+  const engine::VesselState s = sw_->world().state(int(selected_));
   const double psi = ocean::compass_heading_of(s.pose.R_WB);
   const double r_new = plan_radius(*hull), r_sel = plan_radius(*sel().hull);
   const double gap =
@@ -135,7 +119,7 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   // what occupies the sea now: physics vessels and traffic, as circles (centre, radius)
   std::vector<std::pair<Eigen::Vector2d, double>> taken;
   for (std::size_t i = 0; i < vessels_.size(); ++i)
-    taken.push_back({world_->state(int(i)).pose.p_WB.head<2>(), plan_radius(*vessels_[i].hull)});
+    taken.push_back({sw_->world().state(int(i)).pose.p_WB.head<2>(), plan_radius(*vessels_[i].hull)});
   for (const HullPose& p : traffic_poses()) taken.push_back({p.p_WH.head<2>(), 0.0});
   for (std::size_t i = 0; i < traffic_.size(); ++i)
     taken[vessels_.size() + i].second = plan_radius(*traffic_[i].hull);
@@ -169,18 +153,17 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   spec.name = name;
   spec.hull = hull;
   spec.actuators = std::move(design.actuators);
+  spec.database = std::move(design.database);
   spec.x_m = spot->x();
   spec.y_m = spot->y();
   spec.heading_rad = psi;
-  vessels_.push_back(make_vessel(spec));
-  vessels_.back().spawned = true;
-  add_to_world(vessels_.back());
+  add_vessel(spec, true);
   return vessels_.size() - 1;
 }
 
 void DriveSim::take_helm(const engine::Controls& c) {
-  helms_.at(selected_).take(c);
-  world_->set_controls(int(selected_), c);
+  sw_->helms().at(selected_).take(c);
+  sw_->world().set_controls(int(selected_), c);
 }
 
 double DriveSim::max_rpm() const {
@@ -192,7 +175,7 @@ double DriveSim::max_rudder_rad() const {
   return rudders.empty() ? 0.0 : rudders.front().max_angle_rad;
 }
 bool DriveSim::controllable_pitch() const {
-  return world_->actuators(int(selected_)).controllable_pitch();
+  return sw_->world().actuators(int(selected_)).controllable_pitch();
 }
 double DriveSim::min_pitch_ratio() const {
   for (const auto& p : sel().actuators.propellers)
@@ -234,21 +217,23 @@ void DriveSim::set_sea(const ocean::SeaStateSpec& spec) {
   auto f = std::make_shared<const ocean::WaveField>(ocean::build_wave_field(spec));
   spec_ = spec;
   field_ = std::move(f);
-  world_->set_wave_field(field_);
+  sw_->world().set_wave_field(field_);
   for (auto& [key, e] : rao_) {
     if (e.closed) e.closed->bind(*field_);
     if (e.linear) e.linear->bind(*field_);
   }
 }
 
-const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h) const {
+const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h,
+                                 const std::shared_ptr<const hydro::Database>& db) const {
   const std::string key = hull_key(*h);
   auto it = rao_.find(key);
   if (it == rao_.end()) {
     RaoEntry e;
     e.hull = h;
+    e.database = db;
     try {
-      e.closed = std::make_unique<RaoShip>(*h, rho_, g_, RaoModel::kClosedForm);
+      e.closed = std::make_unique<RaoShip>(*h, nullptr, rho_, g_, RaoModel::kClosedForm);
       e.closed->bind(*field_);
     } catch (const Error&) {
       e.closed.reset();  // the closed form does not fit this hull
@@ -256,9 +241,9 @@ const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h)
     // the linear model (heave, roll, pitch) takes about a second: built on its own thread,
     // serially, so neither the frame loop nor the ocean's use of the shared pool waits for it
     const double rho = rho_, g = g_;
-    e.pending = std::async(std::launch::async, [h, rho, g]() -> std::unique_ptr<RaoShip> {
+    e.pending = std::async(std::launch::async, [h, db, rho, g]() -> std::unique_ptr<RaoShip> {
       try {
-        return std::make_unique<RaoShip>(*h, rho, g, RaoModel::kLinear, false);
+        return std::make_unique<RaoShip>(*h, db, rho, g, RaoModel::kLinear, false);
       } catch (const Error&) {
         return nullptr;  // keep the closed form
       }
@@ -271,32 +256,33 @@ const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h)
     e.linear = e.pending.get();
     if (e.linear) {
       e.linear->bind(*field_);
-      e.linear_since_s = world_->time();
+      e.linear_since_s = sw_->world().time();
     }
   }
   return e.linear ? e.linear.get() : e.closed.get();
 }
 
 engine::VesselState DriveSim::vessel_state(std::size_t i) const {
-  return world_->state(static_cast<int>(i));
+  return sw_->world().state(static_cast<int>(i));
 }
 
 HullPose DriveSim::vessel_pose(std::size_t i) const {
-  const engine::VesselState s = world_->state(static_cast<int>(i));
+  const engine::VesselState s = sw_->world().state(static_cast<int>(i));
   return hull_pose(*vessels_.at(i).hull, s.pose.R_WB, s.pose.p_WB);
 }
 
-bool DriveSim::has_ghost() const { return rao_for(sel().hull) != nullptr; }
+bool DriveSim::has_ghost() const { return rao_for(sel().hull, sel().database) != nullptr; }
 
 RaoModel DriveSim::ghost_model() const {
-  const RaoShip* r = rao_for(sel().hull);
+  const RaoShip* r = rao_for(sel().hull, sel().database);
   return r ? r->model() : RaoModel::kClosedForm;
 }
 
 std::optional<buoyancy::RaoMotion> DriveSim::rao_motion(
-    const std::shared_ptr<const buoyancy::Hull>& h, const Eigen::Vector2d& xy, double heading_rad,
-    double speed_m_s, double t) const {
-  const RaoShip* r = rao_for(h);
+    const std::shared_ptr<const buoyancy::Hull>& h,
+    const std::shared_ptr<const hydro::Database>& db, const Eigen::Vector2d& xy,
+    double heading_rad, double speed_m_s, double t) const {
+  const RaoShip* r = rao_for(h, db);
   if (!r) return std::nullopt;
   buoyancy::RaoMotion m = r->motion(xy, heading_rad, speed_m_s, t);
   const RaoEntry& e = rao_.at(hull_key(*h));
@@ -315,19 +301,20 @@ HullPose DriveSim::ghost_pose() const {
   const engine::VesselState s = ship_state();
   const double hdg = ocean::compass_heading_of(s.pose.R_WB);
   const double u = s.twist.v_WB.dot(s.pose.R_WB.col(0));
-  const auto m = rao_motion(sel().hull, s.pose.p_WB.head<2>(), hdg, u, world_->time());
+  const auto m =
+      rao_motion(sel().hull, sel().database, s.pose.p_WB.head<2>(), hdg, u, world().time());
   if (!m) return hull_pose(*sel().hull, s.pose.R_WB, s.pose.p_WB);
-  return rao_for(sel().hull)->pose(*m, s.pose.p_WB.head<2>(), hdg);
+  return rao_for(sel().hull, sel().database)->pose(*m, s.pose.p_WB.head<2>(), hdg);
 }
 
 std::vector<HullPose> DriveSim::traffic_poses() const {
   std::vector<HullPose> out;
-  const double t = world_->time();
+  const double t = sw_->world().time();
   for (const TrafficShip& s : traffic_) {
     const Eigen::Vector2d d(std::sin(s.heading_rad), std::cos(s.heading_rad));
     const Eigen::Vector2d p = s.p0_m + s.speed_m_s * t * d;
-    if (const auto m = rao_motion(s.hull, p, s.heading_rad, s.speed_m_s, t)) {
-      out.push_back(rao_for(s.hull)->pose(*m, p, s.heading_rad));
+    if (const auto m = rao_motion(s.hull, s.database, p, s.heading_rad, s.speed_m_s, t)) {
+      out.push_back(rao_for(s.hull, s.database)->pose(*m, p, s.heading_rad));
     } else {  // no closed form: at rest, level
       const RestPose rp = rest_pose(*s.hull, rho_, g_);
       const Eigen::Matrix3d R = ocean::heading_rotation(s.heading_rad) * rp.R_att;
@@ -339,18 +326,18 @@ std::vector<HullPose> DriveSim::traffic_poses() const {
 
 TelemetrySample DriveSim::sample(std::size_t i) const {
   const Vessel& v = vessels_.at(i);
-  const engine::VesselState s = world_->state(static_cast<int>(i));
+  const engine::VesselState s = sw_->world().state(static_cast<int>(i));
   TelemetrySample o;
-  o.t_s = world_->time();
+  o.t_s = sw_->world().time();
   o.vessel = v.name;
   o.x_m = s.pose.p_WB.x();
   o.y_m = s.pose.p_WB.y();
   o.speed_m_s = s.twist.v_WB.head<2>().norm();
   const double hdg = ocean::compass_heading_of(s.pose.R_WB);
   o.heading_deg = ocean::rad_to_deg(hdg);  // [0, 360)
-  const engine::Controls& ctl = helms_.at(i).controls();
+  const engine::Controls& ctl = sw_->helms().at(i).controls();
   o.rudder_cmd_deg = ocean::rad_to_deg(ctl.rudder_rad);
-  const engine::Actuators& act = world_->actuators(static_cast<int>(i));
+  const engine::Actuators& act = sw_->world().actuators(static_cast<int>(i));
   if (!act.rudders().empty()) o.rudder_deg = ocean::rad_to_deg(act.rudders().front().angle_rad);
   o.shaft_rpm_cmd = ctl.shaft_rpm;
   if (!act.propellers().empty()) {
@@ -371,7 +358,7 @@ TelemetrySample DriveSim::sample(std::size_t i) const {
   const ocean::Attitude att = ocean::attitude_of(s.pose.R_WB);
   o.roll_deg = ocean::rad_to_deg(att.roll_rad - v.rest_roll);
   o.pitch_deg = ocean::rad_to_deg(att.pitch_rad - v.rest_pitch);
-  if (const auto m = rao_motion(v.hull, s.pose.p_WB.head<2>(), hdg, u, o.t_s)) {
+  if (const auto m = rao_motion(v.hull, v.database, s.pose.p_WB.head<2>(), hdg, u, o.t_s)) {
     o.ghost_heave_m = m->heave();
     o.ghost_roll_deg = ocean::rad_to_deg(m->roll());
     o.ghost_pitch_deg = ocean::rad_to_deg(m->pitch());

@@ -23,6 +23,7 @@
 #include "engine/helm.h"
 #include "engine/manoeuvres.h"
 #include "engine/scenario.h"
+#include "engine/scenario_world.h"
 #include "engine/schedule.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
@@ -61,7 +62,8 @@ std::string telemetry_csv_row(const TelemetrySample& s);
 struct TrafficShip {
   std::string name;
   std::shared_ptr<const buoyancy::Hull> hull;
-  Eigen::Vector2d p0_m = Eigen::Vector2d::Zero();  ///< G at t = 0 (east, north) [m]
+  std::shared_ptr<const hydro::Database> database;  ///< its hull's (the linear ghost's source)
+  Eigen::Vector2d p0_m = Eigen::Vector2d::Zero();   ///< G at t = 0 (east, north) [m]
   double heading_rad = 0.0;                        ///< compass course [rad]
   double speed_m_s = 0.0;
 };
@@ -82,7 +84,7 @@ class DriveSim {
   /// Advances n physics substeps (schedules and pilots of the vessels the helm has not taken).
   void step(int n);
   double time() const;
-  double substep() const { return substep_; }
+  double substep() const { return scenario_.time_step_s; }
   /// Back to the scenario's start: poses, speeds, controls, schedules; spawned vessels are
   /// removed and the first vessel selected (the sea state is kept).
   void reset();
@@ -92,7 +94,7 @@ class DriveSim {
   const std::string& vessel_name(std::size_t i) const { return vessels_.at(i).name; }
   const buoyancy::Hull& vessel_hull(std::size_t i) const { return *vessels_.at(i).hull; }
   /// True once the helm has commanded vessel i (its schedule and pilot no longer apply).
-  bool manual(std::size_t i) const { return helms_.at(i).manual(); }
+  bool manual(std::size_t i) const { return sw_->helms().at(i).manual(); }
   bool spawned(std::size_t i) const { return vessels_.at(i).spawned; }
   std::size_t selected() const { return selected_; }
   void select(std::size_t i);
@@ -116,7 +118,7 @@ class DriveSim {
   bool controllable_pitch() const;
   double min_pitch_ratio() const;
   double max_pitch_ratio() const;
-  engine::Controls controls(std::size_t i) const { return helms_.at(i).controls(); }
+  engine::Controls controls(std::size_t i) const { return sw_->helms().at(i).controls(); }
 
   // --- sea ----------------------------------------------------------------------------------
   /// Replaces the sea (World, ghosts, traffic; the app rebuilds its ocean surface from
@@ -132,6 +134,8 @@ class DriveSim {
   TelemetrySample sample(std::size_t i) const;
   /// The selected vessel's hull and calm-water draft [m].
   const buoyancy::Hull& hull() const { return *sel().hull; }
+  /// The selected vessel's hydrodynamic database (its physics' and its ghost's; null: none).
+  const std::shared_ptr<const hydro::Database>& database() const { return sel().database; }
   double draft_m() const { return sel().rest.draft_m; }
   HullPose vessel_pose(std::size_t i) const;
   HullPose ship_pose() const { return vessel_pose(selected_); }
@@ -148,33 +152,32 @@ class DriveSim {
   const std::vector<TrafficShip>& traffic() const { return traffic_; }
   engine::VesselState vessel_state(std::size_t i) const;
   engine::VesselState ship_state() const { return vessel_state(selected_); }
-  const engine::World& world() const { return *world_; }
+  const engine::World& world() const { return sw_->world(); }
 
  private:
   struct Vessel {
     std::string name;
     std::shared_ptr<const buoyancy::Hull> hull;
     engine::ActuatorSpecs actuators;
-    buoyancy::Pose start;
-    buoyancy::Twist start_twist;
-    engine::Controls start_controls;
-    std::vector<engine::ControlCommand> commands;
-    engine::Manoeuvre manoeuvre;
+    std::shared_ptr<const hydro::Database> database;
     bool spawned = false;
     RestPose rest;
     double rest_roll = 0.0, rest_pitch = 0.0;
   };
   const Vessel& sel() const { return vessels_.at(selected_); }
   Vessel& sel() { return vessels_.at(selected_); }
-  const engine::Helm& helm() const { return helms_.at(selected_); }
+  const engine::Helm& helm() const { return sw_->helms().at(selected_); }
   void take_helm(const engine::Controls& c);  // the selected vessel leaves its schedule
-  void add_to_world(Vessel& v);
-  Vessel make_vessel(const engine::VesselSpec& spec) const;
-  /// The hull's RAO vessel: the closed form at once, the linear model (with roll) once its
-  /// background build is done; null when neither applies.
-  const RaoShip* rao_for(const std::shared_ptr<const buoyancy::Hull>& h) const;
+  /// Adds spec to the world (engine::ScenarioWorld::add_vessel, as every command does) and
+  /// its entry to vessels_.
+  void add_vessel(const engine::VesselSpec& spec, bool spawned);
+  /// The hull's RAO vessel: the closed form at once, the linear model (with roll, from the
+  /// hull's database) once its background build is done; null when neither applies.
+  const RaoShip* rao_for(const std::shared_ptr<const buoyancy::Hull>& h,
+                         const std::shared_ptr<const hydro::Database>& db) const;
   struct RaoEntry {
     std::shared_ptr<const buoyancy::Hull> hull;  // kept alive: the RaoShips refer to it
+    std::shared_ptr<const hydro::Database> database;
     std::unique_ptr<RaoShip> closed, linear;
     std::future<std::unique_ptr<RaoShip>> pending;  // the linear build, off the frame loop
     double linear_since_s = -1e300;                 // simulation time the linear model arrived
@@ -183,20 +186,22 @@ class DriveSim {
   /// rao_for() gives, crossfaded from the closed form while the linear model blends in.
   /// Null when the hull has no RAO vessel.
   std::optional<buoyancy::RaoMotion> rao_motion(const std::shared_ptr<const buoyancy::Hull>& h,
+                                                const std::shared_ptr<const hydro::Database>& db,
                                                 const Eigen::Vector2d& xy, double heading_rad,
                                                 double speed_m_s, double t) const;
 
   engine::Scenario scenario_;
   ocean::SeaStateSpec spec_;
   std::shared_ptr<const ocean::WaveField> field_;
-  std::unique_ptr<engine::World> world_;
+  // the World with its helms, built by the one scenario → World builder; its helms()[i]
+  // drives vessels_[i] (engine/helm.h)
+  std::unique_ptr<engine::ScenarioWorld> sw_;
   std::vector<Vessel> vessels_;
-  std::vector<engine::Helm> helms_;  // helms_[i] drives vessels_[i] (engine/helm.h)
   std::vector<TrafficShip> traffic_;
   mutable std::map<std::string, RaoEntry> rao_;  // by hull name|source
   std::size_t selected_ = 0;
   int spawn_count_ = 0;
-  double substep_ = 0.0, rho_ = 1025.0, g_ = 9.81;
+  double rho_ = 1025.0, g_ = 9.81;
 };
 
 }  // namespace seaway::apps

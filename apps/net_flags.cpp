@@ -147,7 +147,7 @@ std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const engine::Scen
     for (const auto& v : s.traffic) {
       auto t = std::make_unique<Traffic>();
       t->spec = &v;
-      t->rao = std::make_unique<RaoShip>(*v.hull, s.sea.density_kg_m3, 9.81);
+      t->rao = std::make_unique<RaoShip>(*v.hull, nullptr, s.sea.density_kg_m3, 9.81);  // closed form
       t->rao->bind(*o->field_);
       o->traffic_.push_back(std::move(t));
     }

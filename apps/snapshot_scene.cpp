@@ -43,6 +43,7 @@ SnapshotScene::SnapshotScene(const engine::Scenario& scenario, const SnapshotOpt
   std::size_t next = 0;
   const double eps = 1e-9;
   engine::RunOptions ro;
+  ro.field = field_;  // the sea drawn is the sea simulated
   ro.on_step = [&](const engine::World& w) {
     while (next < want.size() && w.time() >= want[next] - eps) {
       std::vector<CapturedVessel> f;
@@ -69,12 +70,12 @@ SnapshotScene::SnapshotScene(const engine::Scenario& scenario, const SnapshotOpt
   for (const auto& v : scenario_.vessels) vessel_art_.push_back(art_.add(*v.hull, rho, g));
   for (const auto& v : scenario_.traffic) {
     traffic_art_.push_back(art_.add(*v.hull, rho, g));
-    traffic_rao_.push_back(std::make_unique<RaoShip>(*v.hull, rho, g));
+    traffic_rao_.push_back(std::make_unique<RaoShip>(*v.hull, nullptr, rho, g));  // closed form
     traffic_rao_.back()->bind(*field_);
   }
   // the ghost: the hull's linear model (heave, roll, pitch); the closed form (no roll) if that
   // fails; no ghost if neither applies. Traffic (distant) keeps the instant closed form.
-  ghost_ = make_ghost(hull(), rho, g, *field_);
+  ghost_ = make_ghost(hull(), scenario_.vessels.front().database, rho, g, *field_);
   ocean_ = std::make_unique<render::RadialOcean>(*field_, opts.ocean);
 }
 

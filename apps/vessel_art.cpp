@@ -11,7 +11,6 @@
 #include "config/sea_state_json.h"
 #include "core/error.h"
 #include "engine/runner.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
@@ -161,8 +160,8 @@ LinearGhostGrid linear_ghost_grid(const buoyancy::Hull& hull, double g) {
   return {linspace(0.0, u_max, 4), linspace(0.0, M_PI, 13), linspace(w_lo, w_hi, 30)};
 }
 
-RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel model,
-                 bool parallel_build)
+RaoShip::RaoShip(const buoyancy::Hull& hull, std::shared_ptr<const hydro::Database> database,
+                 double rho, double g, RaoModel model, bool parallel_build)
     : hull_(hull), model_(model), rest_(rest_pose(hull, rho, g)) {
   const Eigen::Vector3d ext = hull.extent_m();
   if (model == RaoModel::kLinear) {
@@ -172,7 +171,7 @@ RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel mode
     lo.panel.gravity_m_s2 = g;
     // a hull whose time domain uses a hydrodynamic database is compared with the linear model
     // of the same database (hydro::LinearModel); without one, the panel model's
-    const std::shared_ptr<const hydro::Database> db = hydro::load_database(hull);
+    const std::shared_ptr<const hydro::Database> db = std::move(database);
     if (db) {
       // the impedance at each component's own encounter frequency, the excitation tabulated
       // (the response's resonance ridge is too narrow for a table: hydro::LinearResponder);
@@ -195,11 +194,12 @@ RaoShip::RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel mode
                                        linspace(0.1, 3.0, 59));
 }
 
-std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull, double rho, double g,
-                                    const ocean::WaveField& field) {
+std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull,
+                                    std::shared_ptr<const hydro::Database> database, double rho,
+                                    double g, const ocean::WaveField& field) {
   for (RaoModel m : {RaoModel::kLinear, RaoModel::kClosedForm}) {
     try {
-      auto r = std::make_unique<RaoShip>(hull, rho, g, m);
+      auto r = std::make_unique<RaoShip>(hull, database, rho, g, m);
       r->bind(field);
       return r;
     } catch (const Error&) {

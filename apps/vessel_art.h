@@ -118,10 +118,11 @@ LinearGhostGrid linear_ghost_grid(const buoyancy::Hull& hull, double g);
 /// A hull's kinematic RAO vessel. Throws seaway::Error when the model cannot be built.
 class RaoShip {
  public:
-  /// parallel_build: kLinear spreads its table over ThreadPool::shared() (false: on this
-  /// thread only, for a background build).
-  RaoShip(const buoyancy::Hull& hull, double rho, double g, RaoModel model = RaoModel::kClosedForm,
-          bool parallel_build = true);
+  /// database: the hull's hydrodynamic database (engine::VesselDesign::database, the one its
+  /// physics twin uses; nullptr: none), read by kLinear only. parallel_build: kLinear spreads
+  /// its table over ThreadPool::shared() (false: on this thread only, for a background build).
+  RaoShip(const buoyancy::Hull& hull, std::shared_ptr<const hydro::Database> database, double rho,
+          double g, RaoModel model = RaoModel::kClosedForm, bool parallel_build = true);
   RaoModel model() const { return model_; }
   /// (Re)binds to a wave field (kept by reference: it must outlive the binding).
   void bind(const ocean::WaveField& field);
@@ -153,9 +154,11 @@ class RaoShip {
 };
 
 /// The ghost of a physics vessel, bound to field: the hull's linear model (heave, roll, pitch),
-/// else the closed form (no roll); null when neither can be built for the hull.
-std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull, double rho, double g,
-                                    const ocean::WaveField& field);
+/// else the closed form (no roll); null when neither can be built for the hull. database: as
+/// RaoShip's.
+std::unique_ptr<RaoShip> make_ghost(const buoyancy::Hull& hull,
+                                    std::shared_ptr<const hydro::Database> database, double rho,
+                                    double g, const ocean::WaveField& field);
 
 /// Camera rig for a hull: ship120 (and its variants) on the starboard bridge wing as before;
 /// other hulls on a generic starboard wing above the deck; chase and orbit distances scaled

@@ -95,7 +95,7 @@ void EngineDatabase_hemisphere(benchmark::State& st) {
   engine::World w(sea32());
   buoyancy::Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
-  w.add_vessel(hull, "hemi", p, {}, st.range(0) ? db : nullptr);
+  w.add_vessel(hull, engine::ActuatorSpecs{}, st.range(0) ? db : nullptr, "hemi", p);
   w.step(200);
   for (auto _ : st) w.step();
   st.SetItemsProcessed(st.iterations());

@@ -13,7 +13,6 @@
 #include "bench/ship120_fixture.h"
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/sea_state.h"
 
@@ -42,9 +41,7 @@ std::shared_ptr<const hydro::Database> database() { return bench::ship120_databa
 // the ghost with the database (LinearResponder)
 apps::RaoShip& responder_ghost() {
   static apps::RaoShip* g = [] {
-    hydro::set_database_loader([](const buoyancy::Hull&) { return database(); });
-    auto* r = new apps::RaoShip(ship(), 1025.0, 9.81, apps::RaoModel::kLinear, false);
-    hydro::set_database_loader({});
+    auto* r = new apps::RaoShip(ship(), database(), 1025.0, 9.81, apps::RaoModel::kLinear, false);
     r->bind(sea());
     return r;
   }();

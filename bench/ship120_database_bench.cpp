@@ -42,8 +42,8 @@ void Ship120Database(benchmark::State& st) {
   const buoyancy::Pose p = engine::initial_pose(v, 1025, 9.81);
   buoyancy::Twist tw;
   tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
-  const int k =
-      w.add_vessel(bench::ship120_vessel(), "ship120", p, tw, with ? database() : nullptr);
+  const int k = w.add_vessel(bench::ship120(), bench::ship120_vessel().actuators,
+                             with ? database() : nullptr, "ship120", p, tw);
   engine::Controls c;
   c.shaft_rpm = 150;
   w.set_controls(k, c);

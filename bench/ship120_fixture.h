@@ -15,8 +15,11 @@
 
 namespace seaway::bench {
 
+/// ship120's hull and actuators without its database (the constant-estimate physics the
+/// EngineWorld and PanelForces benchmarks have always measured; ship120_database() is apart).
 inline const engine::VesselDesign& ship120_vessel() {
-  static const engine::VesselDesign v = config::load_vessel("ship120");
+  static const engine::VesselDesign v =
+      config::load_vessel("ship120", config::Hydrodynamics::kSpecOnly);
   return v;
 }
 
@@ -42,8 +45,7 @@ inline std::shared_ptr<const ocean::WaveField> jonswap32() {
 /// Null when the hull has no database.
 inline std::shared_ptr<const hydro::Database> ship120_database() {
   static const std::shared_ptr<const hydro::Database> db = [] {
-    auto d = config::load_hydrodynamics(ship120());
-    return d ? std::make_shared<const hydro::Database>(std::move(*d)) : nullptr;
+    return config::shared_hydrodynamics(ship120());
   }();
   return db;
 }

@@ -7,6 +7,7 @@
 #include "buoyancy/hull_generators.h"
 #include "buoyancy/hydrostatics.h"
 #include "buoyancy/mesh_io.h"
+#include "config/hydro/loader.h"
 #include "config/json_reader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -227,7 +228,8 @@ TriMesh read_geometry(const nlohmann::json& j, const std::string& where,
 }  // namespace
 
 engine::VesselDesign read_vessel(const nlohmann::json& j, const std::string& where,
-                                 const std::filesystem::path& base_dir) {
+                                 const std::filesystem::path& base_dir,
+                                 Hydrodynamics hydrodynamics) {
   ObjectReader r(j, where);
   engine::VesselDesign v;
   Hull& h = v.hull;
@@ -450,15 +452,16 @@ engine::VesselDesign read_vessel(const nlohmann::json& j, const std::string& whe
     }
   }
   r.finish();
+  if (hydrodynamics == Hydrodynamics::kResolve) v.database = shared_hydrodynamics(v.hull);
   return v;
 }
 
 Hull read_hull(const nlohmann::json& j, const std::string& where,
                const std::filesystem::path& base_dir) {
-  return read_vessel(j, where, base_dir).hull;
+  return read_vessel(j, where, base_dir, Hydrodynamics::kSpecOnly).hull;
 }
 
-engine::VesselDesign load_vessel(const std::string& name_or_path) {
+engine::VesselDesign load_vessel(const std::string& name_or_path, Hydrodynamics hydrodynamics) {
   std::filesystem::path p = name_or_path;
   const bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".json";
   if (!is_path) {
@@ -479,11 +482,14 @@ engine::VesselDesign load_vessel(const std::string& name_or_path) {
   } catch (const nlohmann::json::exception& e) {  // e.g. a number overflowing a double
     throw Error(where + ": invalid JSON: " + e.what());
   }
-  engine::VesselDesign v = read_vessel(j, where, p.parent_path());
+  engine::VesselDesign v = read_vessel(j, where, p.parent_path(), Hydrodynamics::kSpecOnly);
   if (!is_path) v.hull.name = name_or_path;
+  if (hydrodynamics == Hydrodynamics::kResolve) v.database = shared_hydrodynamics(v.hull);
   return v;
 }
 
-Hull load_hull(const std::string& name_or_path) { return load_vessel(name_or_path).hull; }
+Hull load_hull(const std::string& name_or_path) {
+  return load_vessel(name_or_path, Hydrodynamics::kSpecOnly).hull;
+}
 
 }  // namespace seaway::config

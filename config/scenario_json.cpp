@@ -6,6 +6,7 @@
 #include <set>
 
 #include "config/hull_json.h"
+#include "config/hydro/loader.h"
 #include "config/json_reader.h"
 #include "config/sea_state_json.h"
 #include "core/atomic_file.h"
@@ -106,7 +107,7 @@ VesselDesign read_hull_ref(const nlohmann::json& j, const std::string& file,
     const bool is_path = s.find('/') != std::string::npos ||
                          (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
     try {
-      return load_vessel(is_path ? (base_dir / s).string() : s);
+      return load_vessel(is_path ? (base_dir / s).string() : s, Hydrodynamics::kSpecOnly);
     } catch (const Error& e) {
       throw Error(file + ": " + path + ": " + e.what());
     }
@@ -116,12 +117,13 @@ VesselDesign read_hull_ref(const nlohmann::json& j, const std::string& file,
   if (given != 1) r.fail("name", "give exactly one of name, file or definition");
   VesselDesign vessel;
   if (r.has("definition")) {
-    vessel = read_vessel(j.at("definition"), file + ": " + r.path_of("definition"), base_dir);
+    vessel = read_vessel(j.at("definition"), file + ": " + r.path_of("definition"), base_dir,
+                         Hydrodynamics::kSpecOnly);
   } else {
     const std::string key = r.has("name") ? "name" : "file";
     const std::string s = r.string(key);
     try {
-      vessel = load_vessel(key == "file" ? (base_dir / s).string() : s);
+      vessel = load_vessel(key == "file" ? (base_dir / s).string() : s, Hydrodynamics::kSpecOnly);
     } catch (const Error& e) {
       throw Error(file + ": " + r.path_of(key) + ": " + e.what());
     }
@@ -338,7 +340,7 @@ GoldenSpec read_golden(const nlohmann::json& j, const std::string& file,
 }  // namespace
 
 Scenario read_scenario(const nlohmann::json& j, const std::string& file,
-                       const std::filesystem::path& base_dir) {
+                       const std::filesystem::path& base_dir, Hydrodynamics hydrodynamics) {
   ObjectReader r(j, file, "");
   Scenario s;
   s.file = file;
@@ -499,10 +501,23 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
   }
   if (r.has("golden")) s.golden = read_golden(j.at("golden"), file, base_dir, s);
   r.finish();
+  // the vessels' hydrodynamic databases, once everything else is known to be valid: each for
+  // the hull as it sails (a load aboard moves G, the database's reference point)
+  if (hydrodynamics == Hydrodynamics::kResolve) {
+    for (auto* list : {&s.vessels, &s.traffic}) {
+      for (VesselSpec& v : *list) {
+        try {
+          v.database = shared_hydrodynamics(*v.hull);
+        } catch (const Error& e) {
+          throw Error(file + ": vessel '" + v.name + "': hull: " + e.what());
+        }
+      }
+    }
+  }
   return s;
 }
 
-Scenario load_scenario(const std::string& name_or_path) {
+Scenario load_scenario(const std::string& name_or_path, Hydrodynamics hydrodynamics) {
   std::filesystem::path path = name_or_path;
   const bool is_path = name_or_path.find('/') != std::string::npos || path.extension() == ".json" ||
                        std::filesystem::exists(path);
@@ -519,7 +534,8 @@ Scenario load_scenario(const std::string& name_or_path) {
   if (!std::filesystem::exists(path))
     throw Error(file + ": no such scenario file" +
                 (is_path ? std::string() : " (not a bundled scenario name either)"));
-  return read_scenario(config::parse_json(read_file(path), file), file, path.parent_path());
+  return read_scenario(config::parse_json(read_file(path), file), file, path.parent_path(),
+                       hydrodynamics);
 }
 
 }  // namespace seaway::config

@@ -10,7 +10,6 @@
 #include "engine/restraint.h"
 #include "engine/runner.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/constants.h"
 
@@ -34,7 +33,7 @@ std::vector<std::pair<std::string, double>> linear_metrics(const MetricInput& in
   lo.depth_m = field.options().depth_m;
   // with a hydrodynamic database the same one the time domain uses (A(ω), B(ω), scattered
   // excitation: hydro/linear_model.h); without one hydro::LinearModel is buoyancy's
-  const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
+  const std::shared_ptr<const hydro::Database>& db = v.database;  // the run's own
   Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
   rs.stiffness(5) += speed_yaw_stiffness(db.get(), v.speed_m_s);  // as the runner's restraint
   lo.extra_stiffness = rs.stiffness;

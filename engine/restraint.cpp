@@ -6,6 +6,7 @@
 
 #include "buoyancy/panel_forces.h"
 #include "core/error.h"
+#include "hydro/database.h"
 #include "ocean/angles.h"
 
 namespace seaway::engine {
@@ -55,6 +56,19 @@ double calm_water_tow_force(const buoyancy::Hull& hull, const buoyancy::Pose& po
   const Eigen::Vector3d x_W = pose.R_WB.col(0);
   tw.v_WB = speed_m_s * x_W;
   return -buoyancy::evaluate_panels(pm, ps, calm, 0.0, pose, tw).total.force_W.dot(x_W);
+}
+
+double speed_yaw_stiffness(const hydro::Database* db, double U) {
+  if (!db || !(U > 0.0) || db->speeds.empty()) return 0.0;
+  hydro::InterpolationOptions io;
+  io.hold_speed = true;
+  double k = U * hydro::damping_inf_at(*db, U, io)(5, 1);  // N ⊃ U B₆₂ ψ
+  if (db->speeds.front().speed_m_s == 0.0) {
+    for (double w : db->omegas_rad_s)
+      k = std::max(k, U * (hydro::radiation_at(*db, w, U, io).damping(5, 1) -
+                           hydro::radiation_at(*db, w, 0.0, io).damping(5, 1)));
+  }
+  return 2.0 * std::max(0.0, k);
 }
 
 }  // namespace seaway::engine

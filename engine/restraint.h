@@ -13,6 +13,7 @@
 
 #include "buoyancy/hull.h"
 #include "engine/world.h"
+#include "hydro/database.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::engine {
@@ -51,5 +52,14 @@ ExternalWrench restraint_wrench(const Restraint& r, const Carriage& c);
 /// force that keeps a carriage's surge spring unloaded [N]. Zero at rest.
 double calm_water_tow_force(const buoyancy::Hull& hull, const buoyancy::Pose& pose,
                             double speed_m_s, const ocean::WaveFieldOptions& field_options);
+
+/// The yaw stiffness a restraint adds for a hull with a hydrodynamic database at speed_m_s
+/// [N m/rad] (0 without a database or at U = 0): the radiation's destabilising yaw moment at
+/// speed (the Munk-like N = U (B₆₂(ω, U) − B₆₂(ω, 0)) ψ of v_B ⊃ −Uψ; for strip theory
+/// U² A₂₂(ω), up to ~7× the soft yaw spring for Wigley III at Fn 0.3), which the soft spring
+/// alone cannot hold: twice its largest value over the data's ω (U·B₆₂(∞, U) without zero
+/// speed in the data). The towing tank (engine/towing_tank.h), a scenario's `restraint`
+/// (engine/scenario_world.h) and the linear metrics (engine/metrics.cpp) add the same.
+double speed_yaw_stiffness(const hydro::Database* db, double speed_m_s);
 
 }  // namespace seaway::engine

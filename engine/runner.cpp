@@ -22,7 +22,6 @@
 #include "engine/restraint.h"
 #include "engine/state_hash.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/angles.h"
 
@@ -60,93 +59,33 @@ double sample_energy(Drive& d, const World& world, int i) {
 
 }  // namespace
 
-std::shared_ptr<const ocean::WaveField> scenario_wave_field(const Scenario& s) {
-  if (s.sea.type == ocean::SeaType::kList && s.sea.waves.empty()) {
-    ocean::WaveFieldOptions o;
-    o.depth_m = s.sea.depth_m;
-    o.density_kg_m3 = s.sea.density_kg_m3;
-    return std::make_shared<ocean::WaveField>(std::vector<ocean::WaveComponent>{}, o);
-  }
-  try {
-    return std::make_shared<ocean::WaveField>(ocean::build_wave_field(s.sea));
-  } catch (const Error& e) {
-    throw Error(s.file + ": world.sea: " + e.what());
-  }
-}
-
 double VesselResult::metric(const std::string& n) const {
   for (const auto& m : metrics)
     if (m.name == n) return m.value;
   return kNaN;
 }
 
-buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g) {
-  const buoyancy::Hull& h = v.unloaded_hull ? *v.unloaded_hull : *v.hull;
-  buoyancy::EquilibriumOptions eo;
-  eo.free_heel = v.heel_rad == 0.0;
-  eo.free_trim = v.trim_rad == 0.0;
-  buoyancy::Attitude a0;
-  a0.heel_rad = v.heel_rad;
-  a0.trim_rad = v.trim_rad;
-  a0.draft_m = h.design_draft_m.value_or(0.5 * h.extent_m().z());
-  const auto eq = buoyancy::solve_equilibrium(h.mesh_H, h.mass_kg, h.cg_H, rho, g, eo, a0);
-  const Eigen::Isometry3d T = buoyancy::attitude_pose(eq.hydrostatics.attitude);
-  // compass heading ψ (clockwise from north) → yaw about z up from east: π/2 − ψ
-  const Eigen::Matrix3d Rz = ocean::heading_rotation(v.heading_rad);
-  buoyancy::Pose p;
-  p.R_WB = Rz * T.linear();
-  const Eigen::Vector3d g_W = T * h.cg_H;  // G with the hull heading east at the origin
-  p.p_WB = Rz * Eigen::Vector3d(0, 0, g_W.z() + v.heave_m) + Eigen::Vector3d(v.x_m, v.y_m, 0.0);
-  // loaded: G' = G + R_WB (G'_H − G_H)
-  if (v.unloaded_hull) p.p_WB += p.R_WB * (v.hull->cg_H - h.cg_H);
-  return p;
-}
-
 RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   using clock = std::chrono::steady_clock;
   RunResult res;
-  const auto field = scenario_wave_field(s);
-  WorldOptions wo;
-  wo.substep_s = s.time_step_s;
-  wo.added_mass_coriolis = s.added_mass_coriolis;
-  wo.database_pressure_drag = s.database_pressure_drag;
+  const std::shared_ptr<const ocean::WaveField> field =
+      opts.field ? opts.field : scenario_wave_field(s);
   std::optional<ThreadPool> pool;
-  if (opts.threads > 1 && s.vessels.size() > 1) {
-    pool.emplace(opts.threads);
-    wo.pool = &*pool;
-  }
-  World world(field, wo);
-  const double rho = field->options().density_kg_m3, g = wo.gravity_m_s2;
+  if (opts.threads > 1 && s.vessels.size() > 1) pool.emplace(opts.threads);
+  // the one scenario → World builder (engine/scenario_world.h), with the helm stage
+  ScenarioWorld sw(s, field, pool ? &*pool : nullptr);
+  World& world = sw.world();
+  std::vector<Helm>& helms = sw.helms();
+  const double rho = field->options().density_kg_m3, g = world.model().options.gravity_m_s2;
   const double duration = opts.duration_s > 0.0 ? opts.duration_s : s.duration_s;
   const long long n_steps = std::llround(duration / s.time_step_s);
   const long long every = std::max(1LL, std::llround(s.outputs.interval_s / s.time_step_s));
 
   std::vector<Drive> drives(s.vessels.size());
-  std::vector<Helm> helms;  // the helm stage (engine/helm.h)
-  helms.reserve(s.vessels.size());
   for (std::size_t i = 0; i < s.vessels.size(); ++i) {
     const VesselSpec& v = s.vessels[i];
-    const buoyancy::Pose p = initial_pose(v, rho, g);
-    buoyancy::Twist tw;
-    tw.v_WB = p.R_WB * Eigen::Vector3d(v.speed_m_s, 0, 0);
-    const std::shared_ptr<const hydro::Database> db = hydro::load_database(*v.hull);
-    const int vi = world.add_vessel(*v.hull, v.actuators, v.name, p, tw, db);
-    if (v.restraint.enabled) {
-      // a carriage at the initial pose and speed along the initial heading, pulling with the
-      // calm-water resistance at that speed (engine/restraint.h)
-      Carriage car;
-      car.p0_W = p.p_WB;
-      car.yaw_rad = ocean::compass_to_yaw(v.heading_rad);
-      car.speed_m_s = v.speed_m_s;
-      car.tow_force_N = calm_water_tow_force(*v.hull, p, v.speed_m_s, field->options());
-      // with a database at speed the yaw spring also holds the radiation's destabilising yaw
-      // moment (engine/towing_tank.h, speed_yaw_stiffness); the linear metrics add the same
-      Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
-      rs.stiffness(5) += speed_yaw_stiffness(db.get(), v.speed_m_s);
-      world.set_external_wrench(vi, restraint_wrench(rs, car));
-    }
+    const buoyancy::Pose& p = sw.start_pose(static_cast<int>(i));
     Drive& d = drives[i];
-    helms.emplace_back(v.controls, v.schedule, v.manoeuvre, ocean::compass_heading_of(p.R_WB));
     d.track.reserve(static_cast<std::size_t>(n_steps + 1));
     d.t.reserve(static_cast<std::size_t>(n_steps));
     d.roll.reserve(static_cast<std::size_t>(n_steps));
@@ -167,7 +106,6 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
         d.energy.reset();
       }
     }
-    world.set_controls_settled(static_cast<int>(i), helms[i].settle(0.0));  // already under way
   }
 
   std::optional<Recorder> rec;
@@ -225,10 +163,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
             t >= s.vessels[i].manoeuvre.start_s - 1e-9)
           d.approach_u = d.track.back().u_m_s;
       }
-      helm_command(world, helms);  // schedule and pilot → controls
-      world.step();
+      sw.step();  // helm_command, the physics step, helm_observe
       res.profile += world.profile();
-      helm_observe(world, helms);
       // track and statistics
       for (std::size_t i = 0; i < drives.size(); ++i) {
         Drive& d = drives[i];

@@ -8,11 +8,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/golden.h"
 #include "engine/scenario.h"
+#include "engine/scenario_world.h"
 #include "engine/world.h"
 
 namespace seaway::engine {
@@ -63,20 +65,13 @@ struct RunOptions {
   /// apps that need the state at given times (seaway snapshot) without a step loop of their
   /// own. Metrics and the summary then cover the shortened run.
   std::function<bool(const World&)> on_step;
+  /// The scenario's wave field when the caller has built it already (scenario_wave_field(s),
+  /// e.g. to draw it); nullptr: built here.
+  std::shared_ptr<const ocean::WaveField> field;
   /// Vessels' force stages on this many threads (a private pool; ≤ 1: serial). Results are
   /// bit-identical whatever the count.
   unsigned threads = 1;
 };
-
-/// Initial pose of a vessel: its hull at the free-floating equilibrium (heel and trim held
-/// when the scenario gives them), at the given position and compass heading. A vessel with an
-/// extra mass starts where its unloaded hull floats (the load comes aboard at t = 0); the pose
-/// is that of the loaded hull's G.
-buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g);
-
-/// The wave field of a scenario's sea (calm water: no components, the sea's depth and density).
-/// Throws seaway::Error naming the file and world.sea.
-std::shared_ptr<const ocean::WaveField> scenario_wave_field(const Scenario& s);
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opts = {});
 

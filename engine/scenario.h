@@ -14,6 +14,7 @@
 #include "buoyancy/hull.h"
 #include "engine/actuator_specs.h"
 #include "engine/schedule.h"
+#include "hydro/database.h"
 #include "ocean/sea_state.h"
 
 namespace seaway::engine {
@@ -50,6 +51,9 @@ struct VesselSpec {
   VesselModel model = VesselModel::kPhysics;
   std::shared_ptr<const buoyancy::Hull> hull;
   ActuatorSpecs actuators;      ///< the hull file's propellers and rudders (none: empty)
+  /// The hull's hydrodynamic database, resolved by the scenario reader (config/); nullptr:
+  /// none (the hull's constant estimates). Every World built from this spec uses it.
+  std::shared_ptr<const hydro::Database> database;
   double x_m = 0.0, y_m = 0.0;  ///< G's horizontal position (east, north) [m]
   double heading_rad = 0.0;     ///< compass heading, clockwise from north [rad]
   double heel_rad = 0.0,

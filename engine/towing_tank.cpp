@@ -8,8 +8,7 @@
 #include "buoyancy/panel_forces.h"
 #include "core/error.h"
 #include "engine/harmonic_fit.h"
-#include "engine/world.h"
-#include "hydro/database_loader.h"
+#include "engine/scenario_world.h"
 #include "ocean/angles.h"
 #include "ocean/dispersion.h"
 
@@ -22,19 +21,6 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
                         o.restraint_damping_ratio);
 }
 
-double speed_yaw_stiffness(const hydro::Database* db, double U) {
-  if (!db || !(U > 0.0) || db->speeds.empty()) return 0.0;
-  hydro::InterpolationOptions io;
-  io.hold_speed = true;
-  double k = U * hydro::damping_inf_at(*db, U, io)(5, 1);  // N ⊃ U B₆₂ ψ
-  if (db->speeds.front().speed_m_s == 0.0) {
-    for (double w : db->omegas_rad_s)
-      k = std::max(k, U * (hydro::radiation_at(*db, w, U, io).damping(5, 1) -
-                           hydro::radiation_at(*db, w, 0.0, io).damping(5, 1)));
-  }
-  return 2.0 * std::max(0.0, k);
-}
-
 Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOptions& o, double U,
                            const hydro::Database* db) {
   Restraint r = towing_restraint(hull, we, o);
@@ -42,31 +28,46 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double we, const TowingOp
   return r;
 }
 
-TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
-                             const TowingOptions& o) {
-  return run_towing_case(hull, ActuatorSpecs{}, c, o);
-}
-
-TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
-                             const TowingCase& c, const TowingOptions& o) {
+TowingSetup towing_setup(const VesselDesign& vessel, const TowingCase& c,
+                         const TowingOptions& o) {
+  const buoyancy::Hull& hull = vessel.hull;
   const double g = 9.81;
   const double rho = c.density_kg_m3 > 0.0 ? c.density_kg_m3 : hull.water_density_kg_m3;
   const double k = ocean::wavenumber(c.omega_rad_s);
   const double we = c.omega_rad_s - k * c.speed_m_s * std::cos(c.mu_rad);
   if (!(we > 1e-6)) throw Error("encounter frequency <= 0: the ship outruns the waves");
   const double Te = 2.0 * M_PI / we;
-  const double A = 0.5 * c.steepness * (2.0 * M_PI / k);
+  TowingSetup t;
+  t.omega_e_rad_s = we;
+  t.k_rad_m = k;
+  t.amplitude_m = 0.5 * c.steepness * (2.0 * M_PI / k);
 
-  // equilibrium pose of G
-  const auto eq = buoyancy::solve_equilibrium(hull.mesh_H, hull.mass_kg, hull.cg_H, rho, g);
-  const Eigen::Isometry3d T_WH = buoyancy::attitude_pose(eq.hydrostatics.attitude);
-  const Eigen::Vector3d G0 = T_WH * hull.cg_H;
-  const Eigen::Matrix3d R0 = T_WH.linear();
+  Scenario& s = t.scenario;
+  s.name = "towing tank";
+  s.file = hull.source;
+  s.time_step_s = o.substep_s;
+  s.sea_components = 1;
+  VesselSpec v;
+  v.name = hull.name;
+  // the caller's design outlives the run: shared without ownership
+  v.hull = std::shared_ptr<const buoyancy::Hull>(&hull, [](const buoyancy::Hull*) {});
+  v.actuators = vessel.actuators;
+  v.database = vessel.database;
+  v.heading_rad = 0.5 * M_PI;  // east: along world +x, body axes = world axes at rest
+  v.speed_m_s = c.speed_m_s;
+  v.restraint.enabled = true;
+  // soft springs: natural period restraint_period_factor × the encounter period, so the
+  // restraint barely acts at ω_e (towing_restraint; the yaw spring also holds the radiation's
+  // yaw moment at speed, speed_yaw_stiffness, added by the builder)
+  v.restraint.period_s = o.restraint_period_factor * 2.0 * M_PI / we;
+  v.restraint.damping_ratio = o.restraint_damping_ratio;
+  s.vessels.push_back(v);
 
   // the wave: travelling at μ from +x toward +y (compass 90° − μ); η at the carriage's G
   // position (G0 + U t x̂) is A cos(ω_e t)
+  const Eigen::Vector3d G0 = initial_pose(v, rho, g).p_WB;
   ocean::WaveComponent w;
-  w.amplitude_m = A;
+  w.amplitude_m = t.amplitude_m;
   w.omega_rad_s = c.omega_rad_s;
   w.direction_rad = M_PI / 2 - c.mu_rad;
   w.phase_rad = -k * (std::cos(c.mu_rad) * G0.x() + std::sin(c.mu_rad) * G0.y());
@@ -74,27 +75,31 @@ TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& ac
   fo.density_kg_m3 = rho;
   fo.gravity_m_s2 = g;
   fo.ramp_s = o.ramp_periods * Te;
-  auto field = std::make_shared<ocean::WaveField>(std::vector<ocean::WaveComponent>{w}, fo);
+  t.field = std::make_shared<ocean::WaveField>(std::vector<ocean::WaveComponent>{w}, fo);
+  s.sea.density_kg_m3 = rho;
+  return t;
+}
 
-  WorldOptions wo;
-  wo.substep_s = o.substep_s;
-  World world(field, wo);
-  buoyancy::Pose p0;
-  p0.p_WB = G0;
-  p0.R_WB = R0;
-  buoyancy::Twist t0;
-  t0.v_WB = Eigen::Vector3d(c.speed_m_s, 0, 0);
-  const auto db = hydro::load_database(hull);
-  const int v = world.add_vessel(hull, actuators, hull.name, p0, t0, db);
-  const Restraint rs = towing_restraint(hull, we, o, c.speed_m_s, db.get());
+TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
+                             const TowingOptions& o) {
+  VesselDesign bare;
+  bare.hull = hull;
+  return run_towing_case(bare, c, o);
+}
+
+TowingResult run_towing_case(const VesselDesign& vessel, const TowingCase& c,
+                             const TowingOptions& o) {
+  const TowingSetup setup = towing_setup(vessel, c, o);
+  const double we = setup.omega_e_rad_s, k = setup.k_rad_m, A = setup.amplitude_m;
+  const double Te = 2.0 * M_PI / we;
   const double U = c.speed_m_s;
-  // the carriage also pulls with the calm-water resistance at U (feed-forward), so the soft
-  // surge spring carries no steady load and G stays at the carriage's position
-  Carriage car;
-  car.p0_W = G0;
-  car.speed_m_s = U;
-  car.tow_force_N = calm_water_tow_force(hull, p0, U, fo);
-  world.set_external_wrench(v, restraint_wrench(rs, car));
+  // the one scenario → World builder (engine/scenario_world.h): the same World a scenario
+  // with this vessel, restraint and sea gives in seaway run
+  ScenarioWorld sw(setup.scenario, setup.field);
+  const World& world = sw.world();
+  const int v = 0;
+  const Eigen::Vector3d G0 = sw.start_pose(v).p_WB;
+  const Eigen::Matrix3d R0 = sw.start_pose(v).R_WB;
 
   // record heave, pitch, roll
   std::vector<double> ts;
@@ -108,7 +113,7 @@ TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& ac
   double next_check = fit_start + 2 * o.window_periods * Te;
   long step = 0;
   while (true) {
-    world.step();
+    sw.step();
     ++step;
     if (step % per) continue;
     const VesselState s = world.state(v);

@@ -10,10 +10,13 @@
 // agree within 1%; the nonlinearity is measured by the fit residual and the second harmonic.
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 
 #include "buoyancy/hull.h"
 #include "engine/actuator_specs.h"
 #include "engine/restraint.h"
+#include "engine/scenario.h"
+#include "engine/vessel_design.h"
 #include "hydro/database.h"
 
 namespace seaway::engine {
@@ -59,16 +62,27 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
 /// and pitch in head seas, so this changes no head-sea heave or pitch of the linear model.
 Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
                            const TowingOptions& opts, double speed_m_s, const hydro::Database* db);
-/// That added yaw stiffness [N m/rad] alone (0 without a database or at U = 0); the scenario
-/// runner adds it to a vessel's `restraint` the same way (engine/runner.cpp, engine/metrics.cpp).
-double speed_yaw_stiffness(const hydro::Database* db, double speed_m_s);
+/// The towing tank of one case as a scenario (engine/scenario_world.h builds its World): the
+/// vessel heading east (along world +x) at its equilibrium, towed at the case's speed, held by
+/// a carriage whose springs have restraint_period_factor encounter periods (towing_restraint),
+/// in the case's regular wave ramped in over ramp_periods, with η = A cos ω_e t at G's
+/// position on the carriage.
+struct TowingSetup {
+  Scenario scenario;                               ///< one vessel, restrained
+  std::shared_ptr<const ocean::WaveField> field;   ///< the one regular wave
+  double omega_e_rad_s = 0.0, amplitude_m = 0.0, k_rad_m = 0.0;
+};
+/// Throws seaway::Error on ω_e ≤ 0 (the ship outruns the waves).
+TowingSetup towing_setup(const VesselDesign& vessel, const TowingCase& c,
+                         const TowingOptions& opts = {});
 
-/// Runs one case with the hull alone (no propeller or rudder). Throws seaway::Error on
-/// ω_e ≤ 0.
+/// Runs one case: the vessel design's hull with its actuators aboard (at rest: shaft stopped,
+/// rudder amidships) and its hydrodynamic database (none: the hull's constant estimates).
+/// The design must outlive the call. Throws seaway::Error on ω_e ≤ 0.
+TowingResult run_towing_case(const VesselDesign& vessel, const TowingCase& c,
+                             const TowingOptions& opts = {});
+/// A bare hull: no actuators, no database (the hull file's constant estimates).
 TowingResult run_towing_case(const buoyancy::Hull& hull, const TowingCase& c,
                              const TowingOptions& opts = {});
-/// The same with the vessel's actuators aboard (at rest: shaft stopped, rudder amidships).
-TowingResult run_towing_case(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
-                             const TowingCase& c, const TowingOptions& opts = {});
 
 }  // namespace seaway::engine

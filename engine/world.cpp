@@ -21,21 +21,18 @@ World::World(std::shared_ptr<const ocean::WaveField> field, const WorldOptions& 
 World::~World() = default;
 
 int World::add_vessel(const VesselDesign& vessel, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist,
-                      std::shared_ptr<const hydro::Database> database) {
-  return add_vessel(vessel.hull, vessel.actuators, name, pose, twist, std::move(database));
+                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+  return add_vessel(vessel.hull, vessel.actuators, vessel.database, name, pose, twist);
 }
 
 int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist,
-                      std::shared_ptr<const hydro::Database> database) {
-  return add_vessel(hull, ActuatorSpecs{}, name, pose, twist, std::move(database));
+                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+  return add_vessel(hull, ActuatorSpecs{}, nullptr, name, pose, twist);
 }
 
 int World::add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
-                      const std::string& name, const buoyancy::Pose& pose,
-                      const buoyancy::Twist& twist,
-                      std::shared_ptr<const hydro::Database> database) {
+                      std::shared_ptr<const hydro::Database> database, const std::string& name,
+                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
   Model& m = impl_->model;
   const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
   m.vessels.push_back(

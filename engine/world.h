@@ -49,23 +49,22 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  /// Adds a vessel of this design (engine/vessel_design.h: its hull and its actuators) with G
-  /// at pose, moving with twist; returns its index. The hull must outlive the world (the
-  /// actuator specs are copied into the model). With the hull's hydrodynamic database (nullptr:
-  /// none, the hull's constant estimates): radiation and diffraction force elements
-  /// (engine/hydro_forces.h) at the forward speed of twist along the body x.
+  /// Adds a vessel of this design (engine/vessel_design.h: its hull, its actuators and its
+  /// hydrodynamic database) with G at pose, moving with twist; returns its index. The hull must
+  /// outlive the world (the actuator specs are copied, the database shared). With a database:
+  /// radiation and diffraction force elements (engine/hydro_forces.h) at the forward speed of
+  /// twist along the body x; without (nullptr), the hull's constant estimates.
   int add_vessel(const VesselDesign& vessel, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {},
-                 std::shared_ptr<const hydro::Database> database = nullptr);
-  /// The same with the hull and its actuators apart (e.g. a scenario's loaded hull).
+                 const buoyancy::Twist& twist = {});
+  /// The same with the parts of a design apart (a scenario's vessel: engine::VesselSpec).
+  /// The database is not defaulted: a caller says which one (nullptr: constant estimates).
   int add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
-                 const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {},
-                 std::shared_ptr<const hydro::Database> database = nullptr);
-  /// A hull without actuators: no propeller or rudder (a barge, a buoy, a towed model).
+                 std::shared_ptr<const hydro::Database> database, const std::string& name,
+                 const buoyancy::Pose& pose, const buoyancy::Twist& twist = {});
+  /// A bare hull: no propeller or rudder and no database (a barge, a buoy, a towed model with
+  /// the hull file's constant estimates).
   int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {},
-                 std::shared_ptr<const hydro::Database> database = nullptr);
+                 const buoyancy::Twist& twist = {});
   std::size_t vessel_count() const;
   const std::string& vessel_name(int i) const;
   const buoyancy::Hull& hull(int i) const;

@@ -13,7 +13,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     const auto j = seaway::config::parse_json(seaway::fuzz::bytes(data, size), "fuzz.json");
-    (void)seaway::config::read_vessel(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls");
+    (void)seaway::config::read_vessel(j, "fuzz.json", SEAWAY_FUZZ_ASSETS "/hulls",
+                                      seaway::config::Hydrodynamics::kSpecOnly);
   } catch (const seaway::Error&) {
   }
   return 0;

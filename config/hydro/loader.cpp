@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
+#include <sstream>
 
 #include "buoyancy/hydrostatics.h"
 #include "config/hydro/cache.h"
@@ -102,6 +105,32 @@ std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull) {
   return load_hydrodynamics(hull, default_cache_dir(), [](const std::string& n) {
     std::fprintf(stderr, "seaway: note: %s\n", n.c_str());
   });
+}
+
+std::shared_ptr<const hydro::Database> shared_hydrodynamics(const buoyancy::Hull& hull) {
+  if (hull.hydrodynamics.kind == buoyancy::HydrodynamicsSpec::Kind::kNone) return nullptr;
+  // every input of load_hydrodynamics that differs between hulls of one file: the spec, and
+  // the mass properties a load aboard changes (G is the database's reference point)
+  std::ostringstream key;
+  key.precision(17);
+  const auto& hs = hull.hydrodynamics;
+  key << hull.source << '|' << int(hs.kind) << '|' << hs.body << '|';
+  if (hs.reference_point_H)
+    key << hs.reference_point_H->x() << ',' << hs.reference_point_H->y() << ','
+        << hs.reference_point_H->z();
+  key << '|' << hull.hydrodynamics.file << '|' << hull.hydrodynamics.ulen_m << '|'
+      << hull.hydrodynamics.strip_theory_json << '|' << hull.mass_kg << '|' << hull.cg_H.x() << ','
+      << hull.cg_H.y() << ',' << hull.cg_H.z() << '|' << hull.water_density_kg_m3;
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const hydro::Database>> memo;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = memo.find(key.str());
+  if (it != memo.end()) return it->second;
+  std::optional<hydro::Database> db = load_hydrodynamics(hull);
+  std::shared_ptr<const hydro::Database> out =
+      db ? std::make_shared<const hydro::Database>(std::move(*db)) : nullptr;
+  memo.emplace(key.str(), out);
+  return out;
 }
 
 std::optional<hydro::Database> load_hydrodynamics(

@@ -5,6 +5,7 @@
 // waterline above G (a WAMIT body origin on the free surface), or G without a design draft.
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,12 @@ std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull);
 std::optional<hydro::Database> load_hydrodynamics(
     const buoyancy::Hull& hull, const std::filesystem::path& cache_dir,
     const std::function<void(const std::string&)>& note);
+
+/// load_hydrodynamics as a shared database (nullptr: the hull has none), read or computed once
+/// per process for the same hull file, spec and mass properties (thread safe; a memo of a pure
+/// function, not a registry: the result is what load_hydrodynamics gives). This is what the
+/// vessel readers (config/hull_json.h) put in engine::VesselDesign::database.
+std::shared_ptr<const hydro::Database> shared_hydrodynamics(const buoyancy::Hull& hull);
 
 /// The strip-theory options of the hull's "strip_theory" settings with their defaults
 /// (docs/hulls.md, "Strip theory"): Fn 0, 0.1, 0.2, 0.3; headings 0–180° by 15°; `frequencies`

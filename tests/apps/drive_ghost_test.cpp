@@ -98,8 +98,8 @@ TEST(DriveGhost, SwitchingFromTheClosedFormToTheLinearModelTakesNoStep) {
   // the two models disagree by a sizeable fraction of the response (else the test is void):
   // compare them directly now that both exist, over one wave period
   {
-    RaoShip linear(sim.hull(), 1025.0, kG, RaoModel::kLinear, false);
-    RaoShip cf(sim.hull(), 1025.0, kG, RaoModel::kClosedForm);
+    RaoShip linear(sim.hull(), sim.database(), 1025.0, kG, RaoModel::kLinear, false);
+    RaoShip cf(sim.hull(), nullptr, 1025.0, kG, RaoModel::kClosedForm);
     cf.bind(*sim.field());
     linear.bind(*sim.field());
     const engine::VesselState st = sim.ship_state();

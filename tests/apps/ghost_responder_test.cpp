@@ -4,8 +4,8 @@
 // and heading stay put. Checked: the ghost's motion is the superposition Σ Re{X_i a_i e^{−iψ_i}}
 // of its responder's responses at the speed and heading asked for; after a turn or a speed change
 // it is exactly what a fresh ghost gives there (the cache follows); within the cache's tolerance
-// (0.05°, 0.01 m/s) it keeps the cached responses. Wigley III on strip theory (the database loader
-// installed as the CLI does) in a short-crested sea.
+// (0.05°, 0.01 m/s) it keeps the cached responses. Wigley III on strip theory (its database with the
+// vessel design, as the CLI reads it) in a short-crested sea.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,24 +13,10 @@
 #include "apps/vessel_art.h"
 #include "buoyancy/encounter.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
-#include "hydro/database_loader.h"
 #include "ocean/sea_state.h"
 
 namespace seaway::apps {
 namespace {
-
-struct LoaderInstalled {
-  LoaderInstalled() {
-    hydro::set_database_loader(
-        [](const buoyancy::Hull& h) -> std::shared_ptr<const hydro::Database> {
-          auto db = config::load_hydrodynamics(h);
-          if (!db) return nullptr;
-          return std::make_shared<const hydro::Database>(std::move(*db));
-        });
-  }
-  ~LoaderInstalled() { hydro::set_database_loader({}); }
-};
 
 ocean::WaveField sea() {
   ocean::SeaStateSpec s;
@@ -44,10 +30,10 @@ ocean::WaveField sea() {
 }
 
 TEST(GhostResponder, MotionIsTheSuperpositionAndTheCacheFollowsTurnsAndSpeed) {
-  const LoaderInstalled loader;
-  const buoyancy::Hull hull = config::load_hull("wigley3");
+  const engine::VesselDesign vessel = config::load_vessel("wigley3");  // with its database
+  const buoyancy::Hull& hull = vessel.hull;
   const ocean::WaveField field = sea();
-  RaoShip ghost(hull, 1000.0, 9.81, RaoModel::kLinear, false);
+  RaoShip ghost(hull, vessel.database, 1000.0, 9.81, RaoModel::kLinear, false);
   ghost.bind(field);
   const Eigen::Vector2d xy(3.0, -2.0);
   const double t = 7.3;

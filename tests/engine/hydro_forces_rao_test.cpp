@@ -5,9 +5,8 @@
 // against Hulme's published linear one-degree-of-freedom RAO
 //   |ξ₃/a| = |X₃| / |C₃₃ − ω²(m + A₃₃) + iωB₃₃|,  |X₃| = √(2ρg³B₃₃/ω³) (Haskind, deep water),
 // C₃₃ = ρgπa², m = ρ(2/3)πa³, A₃₃ and B₃₃ from assets/reference/hulme1982_hemisphere_heave_
-// coefficients.csv, within 3% over Ka 0.1–3 (K = ω²/g) as issue 14 asks. The database reaches
-// the engine through the loader hook (hydro/database_loader.h), installed here as apps/main.cpp
-// does. Skin friction stays on (the tank's default): its heave damping is far below B33.
+// coefficients.csv, within 3% over Ka 0.1–3 (K = ω²/g) as issue 14 asks. The database comes
+// with the vessel design (config::load_vessel), as in seaway rao. Skin friction stays on (the tank's default): its heave damping is far below B33.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,17 +18,13 @@
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 
 namespace seaway::engine {
 namespace {
 
 TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
-  hydro::set_database_loader([](const buoyancy::Hull& h) -> std::shared_ptr<const hydro::Database> {
-    auto db = config::load_hydrodynamics(h);
-    return db ? std::make_shared<const hydro::Database>(std::move(*db)) : nullptr;
-  });
-  const buoyancy::Hull hull = config::load_hull("hemisphere");
+  const VesselDesign vessel = config::load_vessel("hemisphere");
+  ASSERT_NE(vessel.database, nullptr);
   const double a = 5.0, rho = 1025.0, g = 9.81;
   const double m0 = rho * 2.0 / 3.0 * M_PI * a * a * a, C = rho * g * M_PI * a * a;
   const auto table = config::read_hulme_table(std::string(SEAWAY_REFERENCE_DIR) +
@@ -47,7 +42,7 @@ TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
     TowingCase c;
     c.omega_rad_s = w;
     c.steepness = 0.005;
-    const TowingResult res = run_towing_case(hull, c);
+    const TowingResult res = run_towing_case(vessel, c);
     std::printf("ka %.2f: tank %.4f m/m, Hulme %.4f m/m (%+.2f%%)\n", r.ka, res.amp[0], expect,
                 100.0 * (res.amp[0] / expect - 1.0));
     EXPECT_TRUE(res.converged) << "ka " << r.ka;
@@ -55,7 +50,6 @@ TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
     ++checked;
   }
   EXPECT_EQ(checked, 7);
-  hydro::set_database_loader({});
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 #include "config/hull_json.h"
 #include "engine/hydro_forces.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "hydro/strip_theory.h"
 #include "ocean/dispersion.h"
@@ -64,7 +63,9 @@ TEST(HydroForcesRoll, BeamSeaRollNearResonanceCarriesTheViscousDamping) {
   }
   std::printf("ω4 %.3f rad/s (undamped roll), peak of the linear roll response %.3f rad/s\n", w4,
               w_peak);
-  hydro::set_database_loader([db](const buoyancy::Hull&) { return db; });
+  VesselDesign design;  // the hull with its database, as a hull file reads into
+  design.hull = hull;
+  design.database = db;
   double worst = 0.0, peak_gap = 0.0, peak_pot_gap = 0.0;
   for (double f : {0.9, 1.0, 1.1}) {
     TowingCase c;
@@ -72,7 +73,7 @@ TEST(HydroForcesRoll, BeamSeaRollNearResonanceCarriesTheViscousDamping) {
     c.mu_rad = M_PI / 2;
     c.omega_rad_s = f * w_peak;
     c.steepness = 1.0 / 400.0;
-    const TowingResult r = run_towing_case(hull, c);
+    const TowingResult r = run_towing_case(design, c);
     ASSERT_TRUE(r.converged) << "ω/ω_peak " << f;
     const double lin = linear_roll(hull, *db, c.omega_rad_s);
     const double pot = linear_roll(hull, *db_pot, c.omega_rad_s);
@@ -86,7 +87,6 @@ TEST(HydroForcesRoll, BeamSeaRollNearResonanceCarriesTheViscousDamping) {
       peak_pot_gap = std::abs(r.amp[2] / pot - 1.0);
     }
   }
-  hydro::set_database_loader({});
   // 5%: at resonance the roll is set by the damping alone, and the physics' panel friction and
   // the nonlinear panel pressure (H/λ = 1/400) add to the equivalent linear value
   EXPECT_LT(worst, 0.05);

@@ -29,7 +29,6 @@
 #include "buoyancy/hull.h"
 #include "engine/hydro_forces.h"
 #include "engine/towing_tank.h"
-#include "hydro/database_loader.h"
 #include "hydro/linear_model.h"
 #include "hydro/strip_theory.h"
 #include "ocean/dispersion.h"
@@ -48,8 +47,8 @@ struct Wigley {
   std::shared_ptr<const hydro::Database> db;
   double L = 3.0;
   Wigley() {
-    // the hull asks for strip theory (as the bundled file will): the loader hook serves only
-    // hulls that name a database
+    // the hull asks for strip theory (as the bundled file does); the tank gets this database
+    // through the vessel design (VesselDesign::database)
     hull.hydrodynamics.kind = buoyancy::HydrodynamicsSpec::Kind::kStripTheory;
     hydro::StripTheoryOptions o;
     o.stations = 40;
@@ -60,6 +59,12 @@ struct Wigley {
     db = std::make_shared<const hydro::Database>(hydro::strip_theory(hull, o));
   }
   double speed(double fn) const { return fn * std::sqrt(kG * L); }
+  VesselDesign design() const {
+    VesselDesign d;
+    d.hull = hull;
+    d.database = db;
+    return d;
+  }
 };
 
 const Wigley& wigley() {
@@ -131,7 +136,7 @@ TEST(HydroForcesSpeed, RealisationReproducesTheDatabaseAtSpeed) {
 TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
   const Wigley& w = wigley();
   const auto db = w.db;
-  hydro::set_database_loader([db](const buoyancy::Hull&) { return db; });
+  const VesselDesign design = w.design();
   struct Case {
     double fn, lol;
     double td[2] = {0, 0}, lin[2] = {0, 0};
@@ -157,7 +162,7 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       tc.mu_rad = M_PI;
       tc.omega_rad_s = om;
       tc.steepness = 0.01;
-      const TowingResult tr = run_towing_case(w.hull, tc);
+      const TowingResult tr = run_towing_case(design, tc);
       // the linear model with the tank's restraint (its yaw spring holds the radiation's
       // destabilising yaw moment at speed: engine/towing_tank.h)
       const Restraint rs = towing_restraint(w.hull, tr.omega_e_rad_s, {}, U, db.get());
@@ -178,7 +183,6 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
   std::vector<std::thread> pool;
   for (int t = 0; t < 2; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  hydro::set_database_loader({});
   std::printf("  Fn   λ/L   heave td   linear    diff   pitch td   linear    diff\n");
   for (const Case& c : cases) {
     std::printf("%4.1f %5.2f %10.4f %8.4f %+6.2f%% %10.4f %8.4f %+6.2f%%%s\n", c.fn, c.lol, c.td[0],
@@ -195,13 +199,11 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       ok = ok && std::abs(c.td[d] - c.lin[d]) <= 0.03 * std::max(c.lin[d], 0.1);
     if (ok) continue;
     const double U = w.speed(c.fn), k = 2 * M_PI / (c.lol * w.L), om = std::sqrt(kG * k);
-    hydro::set_database_loader([db](const buoyancy::Hull&) { return db; });
     TowingCase tc;
     tc.speed_m_s = U;
     tc.omega_rad_s = om;
     tc.steepness = 0.0025;
-    const TowingResult tr = run_towing_case(w.hull, tc);
-    hydro::set_database_loader({});
+    const TowingResult tr = run_towing_case(design, tc);
     const double td[2] = {tr.amp[0], tr.amp[1] / k};
     std::printf("Fn %.1f λ/L %.2f at H/λ = 1/400: heave %+.2f%%, pitch %+.2f%%\n", c.fn, c.lol,
                 100 * (td[0] / c.lin[0] - 1), 100 * (td[1] / c.lin[1] - 1));

@@ -112,7 +112,7 @@ std::vector<double> engine_decay(const buoyancy::Hull& hull,
   const double z_eq = hull.cg_H.z() - 5.0;  // G at KG − T
   buoyancy::Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, z_eq + x0);
-  w.add_vessel(hull, "hemi", p, {}, std::move(db));
+  w.add_vessel(hull, ActuatorSpecs{}, std::move(db), "hemi", p);
   std::vector<double> x;
   ts.clear();
   const int every = static_cast<int>(std::lround(0.05 / w.substep()));

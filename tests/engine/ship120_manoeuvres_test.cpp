@@ -10,20 +10,14 @@
 
 #include <cmath>
 
-#include "config/hydro/loader.h"
 #include "config/scenario_json.h"
 #include "engine/runner.h"
-#include "hydro/database_loader.h"
 
 namespace seaway::engine {
 namespace {
 
 VesselResult run(const char* name) {
-  // the hull's strip-theory database, as `seaway run` and `seaway regress` load it
-  hydro::set_database_loader([](const buoyancy::Hull& h) -> std::shared_ptr<const hydro::Database> {
-    auto db = config::load_hydrodynamics(h);
-    return db ? std::make_shared<const hydro::Database>(std::move(*db)) : nullptr;
-  });
+  // the hull's strip-theory database comes with the scenario's vessel, as in seaway run
   const RunResult r = run_scenario(config::load_scenario(name));
   EXPECT_TRUE(r.ok) << r.error;
   return r.vessels.at(0);

@@ -87,7 +87,7 @@ TEST(StepAlloc, DatabaseElementsAllocateNothing) {
     World w(field, o);
     buoyancy::Pose p;
     p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
-    w.add_vessel(hull, "hemi", p, {}, shared);
+    w.add_vessel(hull, ActuatorSpecs{}, shared, "hemi", p);
     ASSERT_GE(w.model().vessels[0]->radiation, 0);
     ASSERT_GE(w.model().vessels[0]->diffraction, 0);
     w.step();
