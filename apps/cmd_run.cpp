@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -63,16 +64,26 @@ void print_profile(const engine::RunResult& r, bool json) {
   const engine::StepProfile& p = r.profile;
   const std::pair<const char*, double> rows[] = {{"sample_waves", p.sample_waves_s},
                                                  {"clip_panels", p.clip_panels_s},
+                                                 {"integrate_panels", p.integrate_panels_s},
+                                                 {"actuators", p.actuators_s},
                                                  {"force_elements", p.force_elements_s},
                                                  {"added_mass", p.added_mass_s},
                                                  {"bullet", p.bullet_s},
                                                  {"check_state", p.check_state_s},
                                                  {"step", p.step_s}};
-  std::fprintf(out, "profile (mean per step over %lld steps; stages 1-4 summed over vessels):\n",
+  std::fprintf(out, "profile (mean per step over %lld steps; stages 1-6 summed over vessels):\n",
                r.steps);
-  for (const auto& [name, s] : rows)
-    std::fprintf(out, "  %-16s %9.2f us %6.1f %%\n", name, 1e6 * s / n,
-                 p.step_s > 0 ? 100.0 * s / p.step_s : 0.0);
+  auto row = [&](const char* name, double s, const char* indent) {
+    std::fprintf(out, "%s%-*s %9.2f us %6.1f %%\n", indent, 18 - int(std::strlen(indent)), name,
+                 1e6 * s / n, p.step_s > 0 ? 100.0 * s / p.step_s : 0.0);
+  };
+  for (const auto& [name, s] : rows) {
+    row(name, s, "  ");
+    if (std::strcmp(name, "force_elements") != 0) continue;
+    // one row per force element (by name, summed over the vessels that have it)
+    for (int k = 0; k < p.element_count; ++k)
+      row(p.elements[std::size_t(k)].name, p.elements[std::size_t(k)].seconds, "    ");
+  }
 }
 
 // Partial recordings of runs that were killed (SIGKILL, a crash): the temporary

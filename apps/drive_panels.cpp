@@ -214,6 +214,20 @@ void DrivePanels::helm_panel(DriveSim& sim, const TelemetrySample& s, DriveUi& u
   chart("heave", "m", heave_, gheave_, 0.5, false);
   chart("roll", "deg", roll_, groll_, 1.0, false);
   chart("pitch", "deg", pitch_, gpitch_, 0.5, true);
+  // every force element of the selected vessel by name (engine/standard_elements.h): its last
+  // wrench about G in body axes and its time — a new element appears here by itself
+  if (ImGui::CollapsingHeader("forces (body axes, about G)")) {
+    const engine::World& w = sim.world();
+    const int i = int(sim.selected());
+    ImGui::Text("%-20s %9s %9s %9s %10s %7s", "element", "X kN", "Y kN", "Z kN", "|M| kN m",
+                "us");
+    for (std::size_t k = 0; k < w.element_count(i); ++k) {
+      const buoyancy::BodyWrench& f = w.element_wrench(i, k);
+      ImGui::Text("%-20s %9.1f %9.1f %9.1f %10.1f %7.1f", w.element_name(i, k),
+                  1e-3 * f.force_B.x(), 1e-3 * f.force_B.y(), 1e-3 * f.force_B.z(),
+                  1e-3 * f.torque_B.norm(), 1e6 * w.element_seconds(i, k));
+    }
+  }
   if (!ui.status.empty()) {
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 350.0f);
     ImGui::TextWrapped("%s", ui.status.c_str());

@@ -2,7 +2,13 @@
 // Force elements: every force on a vessel is one element with one interface, "add my wrench,
 // about G, in body axes, to the accumulator" (docs/engine.md, "Adding a force element").
 // A vessel's model holds its elements in a fixed order; the step calls them in that order and
-// sums their wrenches in that order (deterministic). No Bullet type appears here.
+// sums their wrenches in that order (deterministic). An element writes only its own wrench and
+// its own state: what it reads of the vessel comes in ForceInput (read only), including the
+// results of the stages before it (the panel integrals, the actuator forces). The step keeps
+// every element's last wrench and time (VesselData::element_wrench, element_s), and the
+// recorder, `seaway run --profile`, `seaway drive`'s forces panel and the plausibility guard
+// list the elements by name() from there — a new element shows up in all of them by itself.
+// No Bullet type appears here.
 //
 // An element may be STATEFUL: make_state() allocates its per-vessel state once, when the
 // vessel's Data is bound (before the first substep); add_wrench() reads and writes that state;
@@ -12,21 +18,27 @@
 // (contribute_added_mass, e.g. A(∞) from a hydrodynamic database replacing the hull's constant
 // A), read once when the vessel's model is built.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 
 #include "buoyancy/panel_forces.h"
+#include "engine/actuators.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::engine {
 
 struct VesselDef;
-struct VesselData;
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using buoyancy::BodyWrench;
 
+/// An extra wrench on a vessel (world axes, about G), e.g. a towing carriage's springs. Called
+/// from the vessel's force stage, so on a pool thread when the world runs on a pool.
+using ExternalWrench =
+    std::function<buoyancy::Wrench(double t, const buoyancy::Pose&, const buoyancy::Twist&)>;
+
 /// What an element sees of its vessel in one substep (read only; the vessel's kinematics at
-/// the start of the substep).
+/// the start of the substep and the outputs of the stages before the force elements).
 struct ForceInput {
   double t = 0.0;   ///< simulation time at the start of the substep [s]
   double dt = 0.0;  ///< substep [s]
@@ -36,6 +48,13 @@ struct ForceInput {
   buoyancy::Twist twist;                          ///< world axes
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  ///< velocity of G, body axes [m/s]
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< angular velocity, body axes [rad/s]
+  /// Stage integrate_panels: the pressure integral over the submerged pieces and (when the
+  /// vessel has a panel_drag element) the per-panel drag and friction, body axes about G.
+  const buoyancy::PieceIntegrals* panels = nullptr;
+  /// Stage actuators: the propellers' and rudders' forces at the actuators' new state.
+  const ActuatorForces* actuators = nullptr;
+  /// The vessel's external wrench callback (World::set_external_wrench; may be empty).
+  const ExternalWrench* external = nullptr;
 };
 
 /// Per-vessel state of a stateful element (derive from it); owned by the vessel's Data.
@@ -46,7 +65,8 @@ struct ElementState {
 class ForceElement {
  public:
   virtual ~ForceElement() = default;
-  /// Short name for profiles and messages ("pressure", "propeller", …).
+  /// Short name for recordings, profiles and messages ("pressure", "propeller", …): lower case,
+  /// letters, digits and '_' (it names recording columns).
   virtual const char* name() const = 0;
   /// Called once when the vessel's model is built: change A (body axes, about G; starts as the
   /// hull's constant added mass) — add a term, or replace it.
@@ -58,10 +78,12 @@ class ForceElement {
   /// The sea state changed (a new wave-field member of the model): re-derive what the state
   /// caches of the field. Outside the step loop; may allocate.
   virtual void rebind(const ocean::WaveField& /*field*/, ElementState* /*state*/) const {}
-  /// Adds the element's wrench (about G, body axes) to acc. Must not allocate. May write the
-  /// vessel's telemetry (VesselData::last) and its own state.
-  virtual void add_wrench(const ForceInput& in, VesselData& vessel, ElementState* state,
-                          BodyWrench& acc) const = 0;
+  /// Whether the integrate_panels stage must also integrate the per-panel drag and friction
+  /// for this element (buoyancy::integrate_pieces with drag): the panel_drag element.
+  virtual bool uses_panel_drag() const { return false; }
+  /// Adds the element's wrench (about G, body axes) to acc (zero on entry). Must not allocate.
+  /// May write its own state, nothing else.
+  virtual void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const = 0;
   /// Once per substep after the rigid-body integration, with the new kinematics in `in`
   /// (t = the new time). Must not allocate.
   virtual void advance(const ForceInput& /*in*/, ElementState* /*state*/) const {}

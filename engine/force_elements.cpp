@@ -2,42 +2,22 @@
 
 #include <Eigen/Geometry>
 
-#include "engine/step.h"
+#include "engine/model.h"
 
 namespace seaway::engine {
 
 using V3 = Eigen::Vector3d;
 
-void PressureElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                                 BodyWrench& acc) const {
-  // one pass over the pieces for this element and the panel drag element (when the vessel
-  // has one): buoyancy::integrate_pieces keeps the result for the second
-  const buoyancy::PressureIntegral& p =
-      buoyancy::integrate_pieces(in.vessel->panels, v.panel_state,
-                                 in.field->options().density_kg_m3, in.pose, in.twist,
-                                 in.vessel->panel_drag >= 0)
-          .pressure;
-  v.last.hydro.pressure = buoyancy::to_world(in.pose.R_WB, p.wrench);
-  v.last.hydro.wetted_area_m2 = p.wetted_area_m2;
-  v.last.hydro.submerged_volume_m3 = p.submerged_volume_m3;
-  v.last.hydro.pieces = p.pieces;
-  acc += p.wrench;
+void PressureElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
+  acc += in.panels->pressure.wrench;
 }
 
-void PanelDragElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                                  BodyWrench& acc) const {
-  const buoyancy::DragIntegral& d =
-      buoyancy::integrate_pieces(in.vessel->panels, v.panel_state,
-                                 in.field->options().density_kg_m3, in.pose, in.twist, true)
-          .drag;
-  v.last.hydro.pressure_drag = buoyancy::to_world(in.pose.R_WB, d.pressure_drag);
-  v.last.hydro.friction = buoyancy::to_world(in.pose.R_WB, d.friction);
-  acc += d.pressure_drag;
-  acc += d.friction;
+void PanelDragElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
+  acc += in.panels->drag.pressure_drag;
+  acc += in.panels->drag.friction;
 }
 
-void HullDampingElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                                    BodyWrench& acc) const {
+void HullDampingElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
   BodyWrench w = buoyancy::hull_damping_wrench(*in.vessel->hull, in.v_B, in.w_B);
   if (!linear_) {  // take the linear part −(B1 + B_m) ν back out: τ = −B2 ⊙ |ν| ν
     Eigen::Matrix<double, 6, 1> nu;
@@ -47,33 +27,26 @@ void HullDampingElement::add_wrench(const ForceInput& in, VesselData& v, Element
     w.force_B += lin.head<3>();
     w.torque_B += lin.tail<3>();
   }
-  v.last.hydro.hull_damping = buoyancy::to_world(in.pose.R_WB, w);
   acc += w;
 }
 
-void PropellerElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                                  BodyWrench& acc) const {
+void PropellerElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
   // speed through the water: the vessel's own velocity (currents are not modelled)
-  ActuatorForces& f = v.last.actuators;
-  v.actuators.propeller_forces(in.v_B, in.w_B, in.field->options().density_kg_m3, f);
-  acc += BodyWrench{f.propeller_force_B, f.propeller_torque_B};
+  acc += BodyWrench{in.actuators->propeller_force_B, in.actuators->propeller_torque_B};
 }
 
-void RudderElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                               BodyWrench& acc) const {
-  ActuatorForces& f = v.last.actuators;
-  v.actuators.rudder_forces(in.v_B, in.w_B, in.field->options().density_kg_m3, f);
-  acc += BodyWrench{f.rudder_force_B, f.rudder_torque_B};
+void RudderElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
+  acc += BodyWrench{in.actuators->rudder_force_B, in.actuators->rudder_torque_B};
 }
 
-void ExternalElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                                 BodyWrench& acc) const {
-  v.last.external = v.external ? v.external(in.t, in.pose, in.twist) : buoyancy::Wrench{};
+void ExternalElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
+  if (!in.external || !*in.external) return;
+  const buoyancy::Wrench w = (*in.external)(in.t, in.pose, in.twist);
   const Eigen::Matrix3d Rt = in.pose.R_WB.transpose();
-  acc += BodyWrench{Rt * v.last.external.force_W, Rt * v.last.external.torque_W};
+  acc += BodyWrench{Rt * w.force_W, Rt * w.torque_W};
 }
 
-void AddedMassCoriolisElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
+void AddedMassCoriolisElement::add_wrench(const ForceInput& in, ElementState*,
                                           BodyWrench& acc) const {
   // added-mass Coriolis–centripetal wrench, body axes (Fossen 2011, Handbook of Marine
   // Craft Hydrodynamics and Motion Control, eq. 6.43 for a diagonal A):
@@ -87,12 +60,10 @@ void AddedMassCoriolisElement::add_wrench(const ForceInput& in, VesselData& v, E
   const V3 p_lin = a_lin.cwiseProduct(in.v_B);  // added linear momentum
   const V3 p_rot = a_rot.cwiseProduct(in.w_B);  // added angular momentum
   const BodyWrench w{-in.w_B.cross(p_lin), -(in.v_B.cross(p_lin) + in.w_B.cross(p_rot))};
-  v.last.added_mass_coriolis = buoyancy::to_world(in.pose.R_WB, w);
   acc += w;
 }
 
-void GravityElement::add_wrench(const ForceInput& in, VesselData&, ElementState*,
-                                BodyWrench& acc) const {
+void GravityElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
   // the weight −m g e_z (world), in body axes R_WBᵀ (0, 0, −m g); about G: no moment
   acc.force_B += in.pose.R_WB.row(2).transpose() * (-in.vessel->hull->mass_kg * g_);
 }

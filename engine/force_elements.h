@@ -1,19 +1,17 @@
 #pragma once
-// The standard force elements of a vessel (engine/force_element.h), in the order the step
-// sums them. Each adds its wrench about G in body axes and writes its part of the telemetry
-// (VesselData::last, world axes).
+// The standard force elements of a vessel (engine/force_element.h; their order and the
+// conditions for each: engine/standard_elements.h). Each adds its wrench about G in body axes
+// and nothing else: the step records every element's wrench under its name.
 #include "engine/force_element.h"
 
 namespace seaway::engine {
 
 /// Hydrostatics + Froude–Krylov: the incident (or local hydrostatic) pressure integrated over
-/// the submerged pieces of stage 2 (buoyancy::integrate_pieces, one pass shared with the
-/// panel drag element).
+/// the submerged pieces of stage 2 (the integrate_panels stage, buoyancy::integrate_pieces).
 class PressureElement final : public ForceElement {
  public:
   const char* name() const override { return "pressure"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
 /// Per-panel pressure drag and ITTC-57 skin friction (buoyancy::integrate_pieces). For a hull
@@ -22,8 +20,8 @@ class PressureElement final : public ForceElement {
 class PanelDragElement final : public ForceElement {
  public:
   const char* name() const override { return "panel_drag"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  bool uses_panel_drag() const override { return true; }
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
 /// The hull's 6×6 linear + quadratic damping (buoyancy::hull_damping_wrench, with the
@@ -34,43 +32,38 @@ class HullDampingElement final : public ForceElement {
  public:
   explicit HullDampingElement(bool linear = true) : linear_(linear) {}
   const char* name() const override { return "hull_damping"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 
  private:
   bool linear_;
 };
 
-/// Propellers (engine/propeller.h) from the vessel's actuator state.
+/// Propellers (engine/propeller.h): their thrust and torque from the actuators stage.
 class PropellerElement final : public ForceElement {
  public:
   const char* name() const override { return "propeller"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
-/// Rudders (engine/rudder.h) in the slipstream of the propellers: after PropellerElement.
+/// Rudders (engine/rudder.h) in the slipstream of the propellers, from the actuators stage.
 class RudderElement final : public ForceElement {
  public:
   const char* name() const override { return "rudder"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
 /// The vessel's ExternalWrench callback (world axes), e.g. a towing carriage.
 class ExternalElement final : public ForceElement {
  public:
   const char* name() const override { return "external"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
 /// The added-mass Coriolis–centripetal wrench −C_A(ν) ν (diagonal of the vessel's A).
 class AddedMassCoriolisElement final : public ForceElement {
  public:
   const char* name() const override { return "added_mass_coriolis"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 };
 
 /// The weight m g at G.
@@ -78,8 +71,7 @@ class GravityElement final : public ForceElement {
  public:
   explicit GravityElement(double g_m_s2) : g_(g_m_s2) {}
   const char* name() const override { return "gravity"; }
-  void add_wrench(const ForceInput& in, VesselData& v, ElementState*,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const override;
 
  private:
   double g_;

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "engine/step.h"
+#include "engine/model.h"
 #include "hydro/scattered_excitation.h"
 
 namespace seaway::engine {
@@ -182,7 +182,7 @@ std::unique_ptr<ElementState> RadiationElement::make_state(const VesselDef&) con
   return s;
 }
 
-void RadiationElement::add_wrench(const ForceInput& in, VesselData&, ElementState* state,
+void RadiationElement::add_wrench(const ForceInput& in, ElementState* state,
                                   BodyWrench& acc) const {
   auto& s = *static_cast<RadiationState*>(state);
   const Vector6d nu = perturbation(in);
@@ -246,7 +246,7 @@ Eigen::Matrix<std::complex<double>, 6, 6> RadiationElement::memory_response(doub
 ManoeuvringElement::ManoeuvringElement(const hydro::Database& db, double U, const Matrix6d& total)
     : U_(U), residual_(hydro::manoeuvring_residual(db, clamp_speed(db, U), U, total)) {}
 
-void ManoeuvringElement::add_wrench(const ForceInput& in, VesselData& v, ElementState*,
+void ManoeuvringElement::add_wrench(const ForceInput& in, ElementState*,
                                     BodyWrench& acc) const {
   Vector6d nu;
   nu << in.v_B, in.w_B;
@@ -255,8 +255,6 @@ void ManoeuvringElement::add_wrench(const ForceInput& in, VesselData& v, Element
   BodyWrench w;
   w.force_B = f.head<3>();
   w.torque_B = f.tail<3>();
-  // telemetry: part of the hull damping (the hull file's damping as the engine applies it)
-  v.last.hydro.hull_damping += buoyancy::to_world(in.pose.R_WB, w);
   acc += w;
 }
 
@@ -278,7 +276,7 @@ void DiffractionElement::rebind(const ocean::WaveField& field, ElementState* sta
   s.excitation.emplace(*db_, field, U_, o);
 }
 
-void DiffractionElement::add_wrench(const ForceInput& in, VesselData&, ElementState* state,
+void DiffractionElement::add_wrench(const ForceInput& in, ElementState* state,
                                     BodyWrench& acc) const {
   const auto& s = *static_cast<const DiffractionState*>(state);
   if (!s.excitation || s.excitation->components() == 0) return;

@@ -55,8 +55,7 @@ class RadiationElement final : public ForceElement {
   const char* name() const override { return "radiation"; }
   void contribute_added_mass(Matrix6d& A) const override;
   std::unique_ptr<ElementState> make_state(const VesselDef& vessel) const override;
-  void add_wrench(const ForceInput& in, VesselData& vessel, ElementState* state,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const override;
   void advance(const ForceInput& in, ElementState* state) const override;
   const hydro::StateSpaceRadiation& state_space() const { return fit_->ss; }
   const FittedRadiation& fit() const { return *fit_; }
@@ -88,8 +87,7 @@ class DiffractionElement final : public ForceElement {
   const char* name() const override { return "diffraction"; }
   std::unique_ptr<ElementState> make_state(const VesselDef& vessel) const override;
   void rebind(const ocean::WaveField& field, ElementState* state) const override;
-  void add_wrench(const ForceInput& in, VesselData& vessel, ElementState* state,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const override;
 
  private:
   std::shared_ptr<const hydro::Database> db_;
@@ -106,8 +104,7 @@ class ManoeuvringElement final : public ForceElement {
  public:
   ManoeuvringElement(const hydro::Database& db, double speed_m_s, const Matrix6d& total);
   const char* name() const override { return "manoeuvring"; }
-  void add_wrench(const ForceInput& in, VesselData& vessel, ElementState* state,
-                  BodyWrench& acc) const override;
+  void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const override;
   const Matrix6d& residual() const { return residual_; }
 
  private:

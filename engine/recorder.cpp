@@ -9,21 +9,12 @@ namespace seaway::engine {
 namespace {
 
 const char* const kAxes[6] = {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"};
-const char* const kKinds[7] = {
-    "pressure", "drag", "damping", "propeller", "rudder", "external", "added_mass_coriolis"};
 
 void put(std::string& s, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   s.push_back(',');
   s.append(buf, r.ptr);
-}
-
-void put_body(std::vector<double>& s, const Eigen::Matrix3d& R, const Eigen::Vector3d& F_W,
-              const Eigen::Vector3d& M_W) {
-  const Eigen::Vector3d f = R.transpose() * F_W, m = R.transpose() * M_W;
-  for (int k = 0; k < 3; ++k) s.push_back(f[k]);
-  for (int k = 0; k < 3; ++k) s.push_back(m[k]);
 }
 
 }  // namespace
@@ -33,20 +24,24 @@ std::vector<std::string> recording_columns() {
   for (const char* n : {"x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "heading_deg", "u_m_s",
                         "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s"})
     c.emplace_back(n);
-  for (const char* k : kKinds)
-    for (const char* a : kAxes) c.push_back(std::string(k) + "_" + a);
   for (const char* n : {"cmd_shaft_rpm", "cmd_rudder_port_deg", "shaft_rpm", "rudder_port_deg",
                         "thrust_N", "eta_m"})
     c.emplace_back(n);
   return c;
 }
 
+std::vector<std::string> recording_columns(const World& world, int i) {
+  std::vector<std::string> c = recording_columns();
+  for (std::size_t k = 0; k < world.element_count(i); ++k)
+    for (const char* a : kAxes) c.push_back(std::string(world.element_name(i, k)) + "_" + a);
+  return c;
+}
+
 std::string recording_header(const World& world) {
   std::string h = "time_s";
-  const std::vector<std::string> cols = recording_columns();
   for (std::size_t i = 0; i < world.vessel_count(); ++i) {
     const std::string p = "," + world.vessel_name(static_cast<int>(i)) + ".";
-    for (const auto& c : cols) h += p + c;
+    for (const auto& c : recording_columns(world, static_cast<int>(i))) h += p + c;
   }
   return h + "\n";
 }
@@ -55,7 +50,10 @@ Recorder::Recorder(const std::filesystem::path& file, const World& world)
     : out_(file), last_flush_(std::chrono::steady_clock::now()) {
   out_.stream() << recording_header(world);
   line_.reserve(4096 * (world.vessel_count() + 1));
-  values_.reserve(recording_columns().size() * world.vessel_count());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < world.vessel_count(); ++i)
+    n += recording_columns(world, static_cast<int>(i)).size();
+  values_.reserve(n);
 }
 
 void append_recording_values(const World& world, int i, std::vector<double>& v) {
@@ -70,18 +68,6 @@ void append_recording_values(const World& world, int i, std::vector<double>& v) 
   const Eigen::Vector3d w_B = R.transpose() * s.twist.w_WB;
   for (int k = 0; k < 3; ++k) v.push_back(v_B[k]);
   for (int k = 0; k < 3; ++k) v.push_back(ocean::rad_to_deg(w_B[k]));
-  // forces by kind, all in body axes about G
-  put_body(v, R, s.hydro.pressure.force_W, s.hydro.pressure.torque_W);
-  put_body(v, R, s.hydro.pressure_drag.force_W + s.hydro.friction.force_W,
-           s.hydro.pressure_drag.torque_W + s.hydro.friction.torque_W);
-  put_body(v, R, s.hydro.hull_damping.force_W, s.hydro.hull_damping.torque_W);
-  const auto& act = s.actuators;
-  for (int k = 0; k < 3; ++k) v.push_back(act.propeller_force_B[k]);
-  for (int k = 0; k < 3; ++k) v.push_back(act.propeller_torque_B[k]);
-  for (int k = 0; k < 3; ++k) v.push_back(act.rudder_force_B[k]);
-  for (int k = 0; k < 3; ++k) v.push_back(act.rudder_torque_B[k]);
-  put_body(v, R, s.external.force_W, s.external.torque_W);
-  put_body(v, R, s.added_mass_coriolis.force_W, s.added_mass_coriolis.torque_W);
   v.push_back(s.controls.shaft_rpm);
   v.push_back(ocean::rad_to_deg(s.controls.rudder_rad));
   const Actuators& ac = world.actuators(i);
@@ -94,6 +80,12 @@ void append_recording_values(const World& world, int i, std::vector<double>& v) 
   v.push_back(ac.rudders().empty() ? 0.0 : ocean::rad_to_deg(ac.rudders()[0].angle_rad));
   v.push_back(thrust);
   v.push_back(s.eta_at_cg_m);
+  // every force element's last wrench, about G in body axes, in the order they are summed
+  for (std::size_t k = 0; k < world.element_count(i); ++k) {
+    const buoyancy::BodyWrench& w = world.element_wrench(i, k);
+    for (int j = 0; j < 3; ++j) v.push_back(w.force_B[j]);
+    for (int j = 0; j < 3; ++j) v.push_back(w.torque_B[j]);
+  }
 }
 
 void Recorder::record(const World& world) {

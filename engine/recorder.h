@@ -1,6 +1,9 @@
 #pragma once
-// The recorder: every vessel's 6-DOF pose and velocity, forces by kind, controls and the wave
-// elevation at G, one CSV row per recording interval (columns: docs/engine.md, "Recording").
+// The recorder: every vessel's 6-DOF pose and velocity, controls, actuator state and the wave
+// elevation at G, then one column group per force element of the vessel (its name: the
+// element's, engine/standard_elements.h; its wrench about G in body axes), one CSV row per
+// recording interval (columns: docs/engine.md, "Recording"). A new element gets its columns
+// by itself.
 // The file is written to a temporary file beside the target, flushed at least once per
 // wall-clock second (so a crash loses little), and renamed into place by commit() — also
 // after a failed run, so what was recorded survives; destroyed without commit() the
@@ -24,10 +27,15 @@ using ocean::attitude_of;
 /// The CSV header for the world's vessels (names prefix the columns: "<vessel>.x_m").
 std::string recording_header(const World& world);
 
-/// One vessel's recording columns in CSV order, without the "<vessel>." prefix.
+/// The columns every vessel has, in CSV order, without the "<vessel>." prefix: kinematics,
+/// controls, actuator state, η at G (what golden trajectories may compare: engine/golden.h).
 std::vector<std::string> recording_columns();
 
-/// Appends vessel i's values in the order (and units) of recording_columns().
+/// Vessel i's columns in CSV order: recording_columns(), then "<element>_Fx_N" … "_Mz_Nm" for
+/// each of its force elements in the order they are summed.
+std::vector<std::string> recording_columns(const World& world, int i);
+
+/// Appends vessel i's values in the order (and units) of recording_columns(world, i).
 void append_recording_values(const World& world, int i, std::vector<double>& out);
 
 class Recorder {

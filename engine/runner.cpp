@@ -133,7 +133,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
     res.golden_channels.values.resize(res.golden_channels.names.size());
     for (auto& c : res.golden_channels.values)
       c.reserve(static_cast<std::size_t>(n_steps / every + 2));  // no allocation in the loop
-    row.reserve(cols.size());
+    std::size_t widest = cols.size();  // the fixed columns, then each vessel's elements'
+    for (std::size_t i = 0; i < s.vessels.size(); ++i)
+      widest = std::max(widest, recording_columns(world, static_cast<int>(i)).size());
+    row.reserve(widest);
   }
   long long last_sample = -1;  // step of the last energy/golden sample
   auto sample = [&](long long step) {

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string>
 
 #include "core/error.h"
 #include "core/thread_pool.h"
-#include "engine/force_elements.h"
-#include "engine/hydro_forces.h"
 
 namespace seaway::engine {
 
@@ -35,63 +35,55 @@ double seconds_since(clock::time_point t0) {
   return std::chrono::duration<double>(clock::now() - t0).count();
 }
 
+// the elements behind a stopped run, by name (outside the step proper: it throws next):
+// those whose last wrench is not finite, else the one with the largest force
+std::string element_summary(const VesselDef& vm, const VesselData& v) {
+  std::string bad;
+  std::size_t largest = 0;
+  for (std::size_t k = 0; k < vm.elements.size(); ++k) {
+    const BodyWrench& w = v.element_wrench[k];
+    if (!w.force_B.allFinite() || !w.torque_B.allFinite())
+      bad += std::string(bad.empty() ? "" : ", ") + vm.elements[k]->name();
+    if (w.force_B.norm() > v.element_wrench[largest].force_B.norm()) largest = k;
+  }
+  if (!bad.empty()) return "; non-finite wrench from: " + bad;
+  if (vm.elements.empty()) return "";
+  const BodyWrench& w = v.element_wrench[largest];
+  char b[256];
+  std::snprintf(b, sizeof b, "; largest element force: %s (%g, %g, %g) N body axes",
+                vm.elements[largest]->name(), w.force_B.x(), w.force_B.y(), w.force_B.z());
+  return b;
+}
+
 }  // namespace
+
+void StepProfile::add_element(const char* name, double seconds) {
+  for (int k = 0; k < element_count; ++k) {
+    if (elements[std::size_t(k)].name == name || std::strcmp(elements[std::size_t(k)].name, name) == 0) {
+      elements[std::size_t(k)].seconds += seconds;
+      return;
+    }
+  }
+  if (element_count == kMaxElements) {
+    elements[kMaxElements - 1].seconds += seconds;
+    return;
+  }
+  elements[std::size_t(element_count++)] = {name, seconds};
+}
 
 StepProfile& StepProfile::operator+=(const StepProfile& o) {
   sample_waves_s += o.sample_waves_s;
   clip_panels_s += o.clip_panels_s;
+  integrate_panels_s += o.integrate_panels_s;
+  actuators_s += o.actuators_s;
   force_elements_s += o.force_elements_s;
   added_mass_s += o.added_mass_s;
   bullet_s += o.bullet_s;
   check_state_s += o.check_state_s;
   step_s += o.step_s;
+  for (int k = 0; k < o.element_count; ++k)
+    add_element(o.elements[std::size_t(k)].name, o.elements[std::size_t(k)].seconds);
   return *this;
-}
-
-// ---------------------------------------------------------------------------------------------
-// model
-
-VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
-                     const WorldOptions& opts,
-                     std::vector<std::unique_ptr<const ForceElement>> extra)
-    : VesselDef(h, std::move(a), std::move(n), opts, nullptr, 0.0, std::move(extra)) {}
-
-VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
-                     const WorldOptions& opts, std::shared_ptr<const hydro::Database> db,
-                     double speed_m_s, std::vector<std::unique_ptr<const ForceElement>> extra)
-    : name(std::move(n)), hull(&h), actuators(std::move(a)), panels(h) {
-  database = std::move(db);
-  auto add = [&](std::unique_ptr<const ForceElement> e) {
-    elements.push_back(std::move(e));
-    return int(elements.size()) - 1;
-  };
-  const bool with_db = database != nullptr;
-  // with a database the per-panel pressure drag sees the steady forward flow only (the
-  // resistance); the oscillations it used to damp are the radiation's
-  panels.steady_pressure_drag = with_db && !opts.database_pressure_drag;
-  pressure = add(std::make_unique<PressureElement>());
-  if (opts.panels.panel_drag) panel_drag = add(std::make_unique<PanelDragElement>());
-  if (opts.panels.hull_damping) hull_damping = add(std::make_unique<HullDampingElement>(!with_db));
-  if (!actuators.propellers.empty()) add(std::make_unique<PropellerElement>());
-  if (!actuators.rudders.empty()) add(std::make_unique<RudderElement>());
-  add(std::make_unique<ExternalElement>());
-  if (opts.added_mass_coriolis) add(std::make_unique<AddedMassCoriolisElement>());
-  add(std::make_unique<GravityElement>(opts.gravity_m_s2));
-  if (with_db) {
-    const Matrix6d m_rb = h.mass_matrix();
-    radiation = add(std::make_unique<RadiationElement>(database, speed_m_s, opts.substep_s,
-                                                       opts.radiation_convolution, &m_rb));
-    if (has_scattered_excitation(*database))
-      diffraction = add(std::make_unique<DiffractionElement>(database, speed_m_s));
-    if (!h.manoeuvring_damping.isZero())
-      add(std::make_unique<ManoeuvringElement>(*database, speed_m_s, h.manoeuvring_damping));
-  }
-  for (auto& e : extra) add(std::move(e));
-  mass = h.mass_matrix();
-  added_mass = h.added_mass;
-  for (const auto& e : elements) e->contribute_added_mass(added_mass);
-  // M (M + A)⁻¹: symmetric positive definite M + A assumed (checked at hull load)
-  precondition = mass * (mass + added_mass).inverse();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -120,6 +112,7 @@ VesselData::VesselData(const VesselDef& m)
     : panel_state(m.panels), actuators(*m.hull, m.actuators) {
   element_state.resize(m.elements.size());
   element_wrench.resize(m.elements.size());
+  element_s.resize(m.elements.size());
   for (std::size_t k = 0; k < m.elements.size(); ++k)
     element_state[k] = m.elements[k]->make_state(m);
 }
@@ -260,31 +253,56 @@ void clip_panels(const Model& m, VesselData& v, std::size_t i) {
   v.profile.clip_panels_s = seconds_since(t0);
 }
 
+void integrate_panels(const Model& m, VesselData& v, std::size_t i) {
+  const auto t0 = clock::now();
+  const VesselDef& vm = *m.vessels[i];
+  ForceInput& in = v.input;
+  // one pass for every element that reads the pieces (buoyancy::integrate_pieces)
+  const buoyancy::PieceIntegrals& p = buoyancy::integrate_pieces(
+      vm.panels, v.panel_state, m.field->options().density_kg_m3, in.pose, in.twist,
+      vm.panel_drag);
+  in.panels = &p;
+  v.last.wetted_area_m2 = p.pressure.wetted_area_m2;
+  v.last.submerged_volume_m3 = p.pressure.submerged_volume_m3;
+  v.profile.integrate_panels_s = seconds_since(t0);
+}
+
+void update_actuators(const Model& m, VesselData& v, std::size_t i) {
+  const auto t0 = clock::now();
+  const VesselDef& vm = *m.vessels[i];
+  ForceInput& in = v.input;
+  // the shaft and the rudder move toward the commands over dt, then their forces at the new
+  // state for the vessel's velocity through the water (currents are not modelled); the
+  // rudders sit in the propellers' slipstream, so the propellers go first
+  v.actuators.update(v.controls, in.dt);
+  ActuatorForces& f = v.actuator_forces;
+  f = ActuatorForces{};
+  const double rho = m.field->options().density_kg_m3;
+  if (!vm.actuators.propellers.empty()) v.actuators.propeller_forces(in.v_B, in.w_B, rho, f);
+  if (!vm.actuators.rudders.empty()) v.actuators.rudder_forces(in.v_B, in.w_B, rho, f);
+  f.force_B = f.propeller_force_B + f.rudder_force_B;
+  f.torque_B = f.propeller_torque_B + f.rudder_torque_B;
+  in.actuators = &f;
+  in.external = &v.external;
+  v.last.controls = v.controls;
+  v.profile.actuators_s = seconds_since(t0);
+}
+
 void apply_force_elements(const Model& m, VesselData& v, std::size_t i) {
   const auto t0 = clock::now();
   const VesselDef& vm = *m.vessels[i];
   const ForceInput& in = v.input;
-  // actuator dynamics first: the shaft and the rudder move toward the commands over dt
-  v.actuators.update(v.controls, in.dt);
-  v.last.hydro = buoyancy::PanelResult{};
-  v.last.actuators = ActuatorForces{};
   v.total_B = BodyWrench{};
+  v.profile.element_count = 0;
   for (std::size_t k = 0; k < vm.elements.size(); ++k) {
+    const auto te = clock::now();
     BodyWrench w;
-    vm.elements[k]->add_wrench(in, v, v.element_state[k].get(), w);
+    vm.elements[k]->add_wrench(in, v.element_state[k].get(), w);
     v.element_wrench[k] = w;
     v.total_B += w;
+    v.element_s[k] = seconds_since(te);
+    v.profile.add_element(vm.elements[k]->name(), v.element_s[k]);
   }
-  // telemetry sums, world axes
-  buoyancy::PanelResult& h = v.last.hydro;
-  h.total = h.pressure;
-  h.total += h.pressure_drag;
-  h.total += h.friction;
-  h.total += h.hull_damping;
-  ActuatorForces& a = v.last.actuators;
-  a.force_B = a.propeller_force_B + a.rudder_force_B;
-  a.torque_B = a.propeller_torque_B + a.rudder_torque_B;
-  v.last.controls = v.controls;
   v.profile.force_elements_s = seconds_since(t0);
 }
 
@@ -344,13 +362,14 @@ void check_state(const Model& m, Data& d) {
     const Eigen::Vector3d& M = v.applied_torque_W;
     if (!F.allFinite() || !M.allFinite() || !in.pose.p_WB.allFinite() ||
         !in.twist.v_WB.allFinite()) {
-      char msg[512];
+      char msg[768];
       std::snprintf(msg, sizeof msg,
                     "non-finite state at t = %.4f s, vessel '%s': position (%g, %g, %g), "
-                    "velocity (%g, %g, %g), last force (%g, %g, %g) N, moment (%g, %g, %g) N m",
+                    "velocity (%g, %g, %g), last force (%g, %g, %g) N, moment (%g, %g, %g) N m%s",
                     in.t, m.vessels[i]->name.c_str(), in.pose.p_WB.x(), in.pose.p_WB.y(),
                     in.pose.p_WB.z(), in.twist.v_WB.x(), in.twist.v_WB.y(), in.twist.v_WB.z(),
-                    F.x(), F.y(), F.z(), M.x(), M.y(), M.z());
+                    F.x(), F.y(), F.z(), M.x(), M.y(), M.z(),
+                    element_summary(*m.vessels[i], v).c_str());
       throw NonFiniteState(msg);
     }
     // a finite blow-up: G far above the water or moving faster than the sea and hull allow
@@ -368,7 +387,7 @@ void check_state(const Model& m, Data& d) {
                     height > v.bounds.max_height_m ? "m" : "m/s", in.pose.p_WB.x(),
                     in.pose.p_WB.y(), in.pose.p_WB.z(), in.twist.v_WB.x(), in.twist.v_WB.y(),
                     in.twist.v_WB.z(), F.x(), F.y(), F.z(), M.x(), M.y(), M.z());
-      throw ImplausibleState(msg);
+      throw ImplausibleState(msg + element_summary(*m.vessels[i], v));
     }
     v.last.pose = in.pose;
     v.last.twist = in.twist;
@@ -395,7 +414,7 @@ void check_state(const Model& m, Data& d) {
 }
 
 namespace {
-// stages 1–4 of vessels [b, e)
+// stages 1–6 of vessels [b, e)
 struct VesselStages {
   const Model* m;
   Data* d;
@@ -404,6 +423,8 @@ struct VesselStages {
       VesselData& v = d->vessel(i);
       sample_waves(*m, v, i);
       clip_panels(*m, v, i);
+      integrate_panels(*m, v, i);
+      update_actuators(*m, v, i);
       apply_force_elements(*m, v, i);
       precondition_added_mass(*m, v, i);
     }

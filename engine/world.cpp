@@ -1,6 +1,7 @@
 #include "engine/world.h"
 
 #include "core/error.h"
+#include "engine/standard_elements.h"
 
 namespace seaway::engine {
 
@@ -35,8 +36,8 @@ int World::add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators
                       const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
   Model& m = impl_->model;
   const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
-  m.vessels.push_back(
-      std::make_shared<const VesselDef>(hull, actuators, name, m.options, std::move(database), U));
+  m.vessels.push_back(std::make_shared<const VesselDef>(
+      make_vessel_def(hull, actuators, name, m.options, std::move(database), U)));
   impl_->data.add_vessel(m, m.vessels.size() - 1, pose, twist);
   return static_cast<int>(m.vessels.size() - 1);
 }
@@ -92,6 +93,18 @@ void World::set_wave_field(std::shared_ptr<const ocean::WaveField> field) {
   impl_->pending_field = std::move(field);
 }
 const ocean::WaveField& World::wave_field() const { return *impl_->model.field; }
+std::size_t World::element_count(int i) const {
+  return impl_->model.vessels.at(std::size_t(i))->elements.size();
+}
+const char* World::element_name(int i, std::size_t k) const {
+  return impl_->model.vessels.at(std::size_t(i))->elements.at(k)->name();
+}
+const buoyancy::BodyWrench& World::element_wrench(int i, std::size_t k) const {
+  return impl_->data.vessel(std::size_t(i)).element_wrench.at(k);
+}
+double World::element_seconds(int i, std::size_t k) const {
+  return impl_->data.vessel(std::size_t(i)).element_s.at(k);
+}
 const StepProfile& World::profile() const { return impl_->data.profile(); }
 const Model& World::model() const { return impl_->model; }
 const Data& World::data() const { return impl_->data; }

@@ -4,9 +4,10 @@
 // Bullet stays inside engine/*.cpp.
 //
 // Every fixed substep (default 1/200 s) runs the stages of engine/step.h:
-//   sample waves → clip panels → force elements (hydrostatics + Froude–Krylov, panel drag and
-//   friction, hull damping, propeller, rudder, external wrench, [added-mass Coriolis], gravity;
-//   engine/force_elements.h) → added-mass preconditioning → Bullet substep → check state.
+//   sample waves → clip panels → integrate panels → actuators → force elements (hydrostatics +
+//   Froude–Krylov, panel drag and friction, hull damping, propeller, rudder, external wrench,
+//   [added-mass Coriolis], gravity, [radiation, diffraction, manoeuvring];
+//   engine/standard_elements.h) → added-mass preconditioning → Bullet substep → check state.
 // Added mass is folded in implicitly by pre-conditioning the total wrench (gravity included),
 //   F_applied = M (M + A)⁻¹ F   (body axes, 6×6; DESIGN.md, physics model 4),
 // so that Bullet, integrating M a = F_applied, solves (M + A) a = F. Never a finite-difference
@@ -86,6 +87,13 @@ class World {
   /// Replaces the shared wave field (live sea-state changes); takes effect next substep.
   void set_wave_field(std::shared_ptr<const ocean::WaveField> field);
   const ocean::WaveField& wave_field() const;
+  /// Vessel i's force elements (engine/standard_elements.h), in the order they are summed: the
+  /// k-th one's name, its wrench of the last substep (about G, body axes) and its wall time.
+  /// The recorder, drive's forces panel and the profile read every element through these.
+  std::size_t element_count(int i) const;
+  const char* element_name(int i, std::size_t k) const;
+  const buoyancy::BodyWrench& element_wrench(int i, std::size_t k) const;
+  double element_seconds(int i, std::size_t k) const;
   /// Stage times of the last step (engine/step.h).
   const StepProfile& profile() const;
   /// The model and data the world steps (read only).

@@ -16,6 +16,7 @@
 // about 1%; a missing A(∞) (period 3.66 s instead of 4.37 s) or a missing memory (no decay)
 // fails both by far.
 #include "engine/hydro_forces.h"
+#include "engine/standard_elements.h"
 
 #include <gtest/gtest.h>
 
@@ -128,9 +129,9 @@ TEST(HydroForces, AddedMassIsAInfinity) {
   const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
-  const VesselDef def(hull, {}, "hemi", WorldOptions{}, db, 0.0);
-  ASSERT_GE(def.radiation, 0);
-  ASSERT_GE(def.diffraction, 0);
+  const VesselDef def = make_vessel_def(hull, {}, "hemi", WorldOptions{}, db, 0.0);
+  ASSERT_GE(def.element_index("radiation"), 0);
+  ASSERT_GE(def.element_index("diffraction"), 0);
   // Hulme: A33(∞) = 0.5 ρ (2/3) π a³
   const double m0 = kRho * 2.0 / 3.0 * M_PI * kA * kA * kA;
   EXPECT_NEAR(def.added_mass(2, 2), 0.5 * m0, 0.01 * m0);

@@ -17,6 +17,7 @@
 #include "config/hydro/loader.h"
 #include "core/error.h"
 #include "engine/hydro_forces.h"
+#include "engine/standard_elements.h"
 #include "engine/step.h"
 #include "hydro/radiation_kernel.h"
 
@@ -35,7 +36,7 @@ struct Ship {
 // The radiation + manoeuvring wrench (body axes, about G) after 400 s at a constant ν'.
 Vector6d settled_wrench(const Ship& s, double U, const Vector6d& nu_prime) {
   WorldOptions opts;
-  const VesselDef def(s.hull, s.vessel.actuators, "ship120", opts, s.db, U);
+  const VesselDef def = make_vessel_def(s.hull, s.vessel.actuators, "ship120", opts, s.db, U);
   VesselData data(def);
   std::vector<int> idx;
   for (int k = 0; k < int(def.elements.size()); ++k) {
@@ -53,7 +54,7 @@ Vector6d settled_wrench(const Ship& s, double U, const Vector6d& nu_prime) {
   for (int step = 0; step < n; ++step) {
     in.t = step * in.dt;
     acc = BodyWrench{};
-    for (int k : idx) def.elements[k]->add_wrench(in, data, data.element_state[k].get(), acc);
+    for (int k : idx) def.elements[k]->add_wrench(in, data.element_state[k].get(), acc);
     for (int k : idx) def.elements[k]->advance(in, data.element_state[k].get());
   }
   Vector6d f;
@@ -90,7 +91,8 @@ TEST(ManoeuvringElement, SteadyDriftAndTurnGetTheHullsTotalDerivatives) {
   // is part of the radiation force the engine applies (engine/hydro_forces.h)
   Vector6d turn = Vector6d::Zero();
   turn(5) = 0.01;
-  const VesselDef def(s.hull, s.vessel.actuators, "ship120", WorldOptions{}, s.db, U);
+  const VesselDef def =
+      make_vessel_def(s.hull, s.vessel.actuators, "ship120", WorldOptions{}, s.db, U);
   Vector6d a_g = Vector6d::Zero();
   a_g(1) = U * turn(5);
   const Vector6d ft = settled_wrench(s, U, turn) - (def.added_mass - s.hull.added_mass) * a_g;

@@ -55,7 +55,11 @@ TEST(Recorder, WritesAtomicallyAndRowsMatchTheHeader) {
   std::string header, line;
   std::getline(in, header);
   const auto n = std::count(header.begin(), header.end(), ',');
-  EXPECT_EQ(n, 12 + 42 + 6);
+  // kinematics (12), controls and actuators and η (6), then six per force element
+  ASSERT_GE(w.element_count(0), 4u);  // pressure, external, gravity and more
+  EXPECT_EQ(n, 12 + 6 + 6 * long(w.element_count(0)));
+  EXPECT_NE(header.find(",barge.pressure_Fz_N,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",barge.gravity_Mz_Nm"), std::string::npos) << header;
   int rows = 0;
   std::string last;
   while (std::getline(in, line)) {

@@ -82,9 +82,14 @@ TEST(Runner, RecordingHeaderMatchesRowsAndIsCommitted) {
   std::string header, line;
   std::getline(in, header);
   auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
-  EXPECT_EQ(fields(header), 1 + 2 * (12 + 42 + 6));
+  // per vessel: kinematics (12), controls, actuators and η (6), then six per force element —
+  // a box has pressure, panel_drag, hull_damping, external and gravity (no propeller, no rudder)
+  EXPECT_EQ(fields(header), 1 + 2 * (12 + 6 + 6 * 5));
   EXPECT_EQ(header.rfind("time_s,a.x_m,a.y_m,a.z_m,a.roll_deg", 0), 0u);
-  EXPECT_NE(header.find("b.propeller_Fx_N"), std::string::npos);
+  for (const char* c : {"b.pressure_Fz_N", "b.panel_drag_Fx_N", "b.hull_damping_Mx_Nm",
+                        "b.external_Fx_N", "b.gravity_Fz_N"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  EXPECT_EQ(header.find("propeller_"), std::string::npos) << "a box has no propeller";
   int rows = 0;
   while (std::getline(in, line)) {
     EXPECT_EQ(fields(line), fields(header));

@@ -88,8 +88,8 @@ TEST(StepAlloc, DatabaseElementsAllocateNothing) {
     buoyancy::Pose p;
     p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
     w.add_vessel(hull, ActuatorSpecs{}, shared, "hemi", p);
-    ASSERT_GE(w.model().vessels[0]->radiation, 0);
-    ASSERT_GE(w.model().vessels[0]->diffraction, 0);
+    ASSERT_GE(w.model().vessels[0]->element_index("radiation"), 0);
+    ASSERT_GE(w.model().vessels[0]->element_index("diffraction"), 0);
     w.step();
     const long before = g_allocations.load();
     w.step(40);

@@ -1,0 +1,45 @@
+#include "engine/standard_elements.h"
+
+#include "engine/force_elements.h"
+#include "engine/hydro_forces.h"
+
+namespace seaway::engine {
+
+ElementList standard_elements(const buoyancy::Hull& h, const ActuatorSpecs& actuators,
+                              const WorldOptions& opts,
+                              const std::shared_ptr<const hydro::Database>& database,
+                              double speed_m_s) {
+  ElementList e;
+  const bool with_db = database != nullptr;
+  // one line per element: the order is the order of the sum (deterministic)
+  e.push_back(std::make_shared<PressureElement>());
+  if (opts.panels.panel_drag) e.push_back(std::make_shared<PanelDragElement>());
+  if (opts.panels.hull_damping) e.push_back(std::make_shared<HullDampingElement>(!with_db));
+  if (!actuators.propellers.empty()) e.push_back(std::make_shared<PropellerElement>());
+  if (!actuators.rudders.empty()) e.push_back(std::make_shared<RudderElement>());
+  e.push_back(std::make_shared<ExternalElement>());
+  if (opts.added_mass_coriolis) e.push_back(std::make_shared<AddedMassCoriolisElement>());
+  e.push_back(std::make_shared<GravityElement>(opts.gravity_m_s2));
+  if (with_db) {
+    const Matrix6d m_rb = h.mass_matrix();
+    e.push_back(std::make_shared<RadiationElement>(database, speed_m_s, opts.substep_s,
+                                                   opts.radiation_convolution, &m_rb));
+    if (has_scattered_excitation(*database))
+      e.push_back(std::make_shared<DiffractionElement>(database, speed_m_s));
+    if (!h.manoeuvring_damping.isZero())
+      e.push_back(std::make_shared<ManoeuvringElement>(*database, speed_m_s, h.manoeuvring_damping));
+  }
+  for (const auto& x : opts.extra_elements) e.push_back(x);
+  return e;
+}
+
+VesselDef make_vessel_def(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+                          const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
+                          double speed_m_s, ElementList extra) {
+  ElementList e = standard_elements(hull, actuators, opts, database, speed_m_s);
+  for (auto& x : extra) e.push_back(std::move(x));
+  return VesselDef(hull, std::move(actuators), std::move(name), opts, std::move(database),
+                   std::move(e));
+}
+
+}  // namespace seaway::engine
