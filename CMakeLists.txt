@@ -1,8 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(seaway VERSION 0.1.0 LANGUAGES C CXX)
 
-# seaway — marine dynamics sandbox. See shared/DESIGN.md for the module graph:
-#   core <- ocean <- buoyancy <- hydro <- engine <- net <- apps ; render <- ocean ; config <- ocean
+# seaway — marine dynamics sandbox. The module graph (docs/architecture.md; checked by
+# scripts/check_layering.sh):
+#   core <- ocean <- buoyancy <- hydro <- engine <- sim <- config <- apps
+#   render <- ocean ; net <- ocean ; config_hydro <- hydro ; apps uses every module
 # Each module is one library target; its link line is the only place it may reach.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -56,6 +58,7 @@ add_subdirectory(ocean)
 add_subdirectory(buoyancy)
 add_subdirectory(hydro)
 add_subdirectory(engine)
+add_subdirectory(sim)
 add_subdirectory(config)
 add_subdirectory(net)
 add_subdirectory(render)

@@ -19,7 +19,7 @@
 #include "apps/net_flags.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "engine/recorder.h"
+#include "sim/recorder.h"
 #include "net/dis_receiver.h"
 #include "net/geodesy.h"
 #include "net/udp_socket.h"
@@ -110,7 +110,7 @@ int dis_listen(const std::vector<std::string>& args) {
     while (inclusive ? tr.next_t <= t_end + 1e-9 : tr.next_t < t_end - 1e-9) {
       const net::Kinematics k = rx.state_at(e, tr.next_t);
       const Eigen::Vector3d p = frame.from_ecef(k.p_E);
-      const engine::Attitude at = engine::attitude_of(frame.R_WB(k.R_ED));
+      const sim::Attitude at = sim::attitude_of(frame.R_WB(k.R_ED));
       const Eigen::Vector3d v = frame.R_EW().transpose() * k.v_E;
       const net::Geodetic g = net::ecef_to_geodetic(k.p_E);
       char b[512];

@@ -33,7 +33,7 @@
 #include "apps/snapshot_scene.h"
 #include "buoyancy/mesh_io.h"
 #include "core/error.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
 #include "render/cameras.h"
@@ -158,7 +158,7 @@ int cmd_drive(const std::vector<std::string>& args) {
 
   // the scenario (a bad one fails before a window opens), the telemetry file (an unwritable
   // path fails here, too), then the window: without a display, fail before any physics
-  engine::Scenario scenario;
+  sim::Scenario scenario;
   try {
     scenario = load_app_scenario(flags.sim.scenario, flags.sim.sea_file, flags.sim.heading_deg);
   } catch (const Error& e) {

@@ -24,7 +24,7 @@
 #include "config/hull_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "engine/towing_tank.h"
+#include "sim/towing_tank.h"
 #include "hydro/linear_model.h"
 #include "ocean/constants.h"
 
@@ -394,7 +394,7 @@ int cmd_rao(const std::vector<std::string>& args) {
       try {
         const double mu = deg_to_rad(r.c.heading_deg);
         if (hull) {
-          const engine::Restraint rs = engine::towing_restraint(*hull, r.c.omega_e_rad_s, {},
+          const sim::Restraint rs = sim::towing_restraint(*hull, r.c.omega_e_rad_s, {},
                                                                 r.c.speed_m_s, db.get());
           buoyancy::LinearModelOptions lo;
           lo.extra_stiffness = rs.stiffness;
@@ -413,12 +413,12 @@ int cmd_rao(const std::vector<std::string>& args) {
         }
         if (physics) {
           const auto t0c = std::chrono::steady_clock::now();
-          engine::TowingCase tc;
+          sim::TowingCase tc;
           tc.speed_m_s = r.c.speed_m_s;
           tc.mu_rad = mu;
           tc.omega_rad_s = r.c.omega_rad_s;
           tc.steepness = r.c.steepness;
-          const engine::TowingResult tr = engine::run_towing_case(*vessel, tc);
+          const sim::TowingResult tr = sim::run_towing_case(*vessel, tc);
           for (int d = 0; d < 3; ++d) {
             r.physics.amp[d] = tr.amp[d];
             r.physics.phase_deg[d] = ocean::rad_to_deg(tr.phase_rad[d]);

@@ -24,9 +24,9 @@
 #include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "engine/golden.h"
-#include "engine/runner.h"
-#include "engine/scenario.h"
+#include "sim/golden.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 
@@ -83,31 +83,31 @@ std::string one_line(std::string s) {
 std::string fmt(double x);
 
 // "≤ 1e-06" for a golden tolerance (one-sided: the difference must not exceed it)
-engine::Expectation golden_bound(double tol) {
-  engine::Expectation e;
+sim::Expectation golden_bound(double tol) {
+  sim::Expectation e;
   e.one_sided = true;
   e.max = tol;
   return e;
 }
 
-void golden_rows(const engine::GoldenSpec& g, const std::vector<engine::ChannelDiff>& diffs,
+void golden_rows(const sim::GoldenSpec& g, const std::vector<sim::ChannelDiff>& diffs,
                  std::vector<Row>& rows) {
   for (std::size_t c = 0; c < g.channels.size(); ++c) {
     const auto& ch = g.channels[c];
     const auto& d = diffs[c];
     if (ch.l2) {
-      const engine::Expectation e = golden_bound(*ch.l2);
+      const sim::Expectation e = golden_bound(*ch.l2);
       rows.push_back({"golden:" + ch.name + ":l2", e.expected_text(), "-", d.l2, e.holds(d.l2)});
     }
     if (ch.linf) {
-      const engine::Expectation e = golden_bound(*ch.linf);
+      const sim::Expectation e = golden_bound(*ch.linf);
       rows.push_back(
           {"golden:" + ch.name + ":linf", e.expected_text(), "-", d.linf, e.holds(d.linf)});
     }
   }
 }
 
-std::vector<std::string> channel_names(const engine::GoldenSpec& g) {
+std::vector<std::string> channel_names(const sim::GoldenSpec& g) {
   std::vector<std::string> n;
   for (const auto& ch : g.channels) n.push_back(ch.name);
   return n;
@@ -119,11 +119,11 @@ Outcome run_one(const std::string& file) {
   o.name = fs::path(file).stem().string();
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const engine::Scenario s = config::load_scenario(file);
+    const sim::Scenario s = config::load_scenario(file);
     if (!s.name.empty()) o.name = s.name;
     if (s.expect.empty() && !s.golden)
       throw Error(file + ": no `expect` section: nothing to check");
-    const engine::RunResult r = engine::run_scenario(s);
+    const sim::RunResult r = sim::run_scenario(s);
     if (!r.ok) throw Error(file + ": run stopped: " + r.error);
     o.ok = true;
     for (const auto& e : r.expectations)
@@ -134,10 +134,10 @@ Outcome run_one(const std::string& file) {
       if (!fs::exists(s.golden->file))
         throw Error(where + ": no such golden file: create it with `seaway regress " +
                     "--update-golden " + file + "` (and check the trajectory before committing)");
-      const engine::Channels golden = engine::read_channels_csv(s.golden->file);
+      const sim::Channels golden = sim::read_channels_csv(s.golden->file);
       golden_rows(
           *s.golden,
-          engine::compare_channels(golden, r.golden_channels, channel_names(*s.golden), where),
+          sim::compare_channels(golden, r.golden_channels, channel_names(*s.golden), where),
           o.rows);
     }
   } catch (const std::exception& e) {
@@ -162,20 +162,20 @@ Update update_one(const std::string& file) {
   u.file = file;
   u.name = fs::path(file).stem().string();
   try {
-    const engine::Scenario s = config::load_scenario(file);
+    const sim::Scenario s = config::load_scenario(file);
     if (!s.name.empty()) u.name = s.name;
     if (!s.golden) {
       u.ok = u.skipped = true;
       return u;
     }
-    const engine::RunResult r = engine::run_scenario(s);
+    const sim::RunResult r = sim::run_scenario(s);
     if (!r.ok) throw Error(file + ": run stopped: " + r.error);
     const std::vector<std::string> names = channel_names(*s.golden);
-    std::vector<engine::ChannelDiff> diffs;
+    std::vector<sim::ChannelDiff> diffs;
     std::string old_state = "created";
     if (fs::exists(s.golden->file)) {
       try {
-        diffs = engine::compare_channels(engine::read_channels_csv(s.golden->file),
+        diffs = sim::compare_channels(sim::read_channels_csv(s.golden->file),
                                          r.golden_channels, names, s.golden->file.string());
         old_state = "updated";
       } catch (const std::exception& e) {
@@ -183,7 +183,7 @@ Update update_one(const std::string& file) {
       }
     }
     fs::create_directories(s.golden->file.parent_path());
-    write_file_atomic(s.golden->file, engine::channels_csv(r.golden_channels));
+    write_file_atomic(s.golden->file, sim::channels_csv(r.golden_channels));
     u.lines.push_back(s.golden->file.string() + ": " + old_state + ", " +
                       std::to_string(r.golden_channels.rows()) + " rows");
     for (std::size_t c = 0; c < s.golden->channels.size(); ++c) {

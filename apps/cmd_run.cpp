@@ -20,10 +20,10 @@
 #include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "engine/metrics.h"
+#include "sim/metrics.h"
 #include "engine/plausibility.h"
-#include "engine/runner.h"
-#include "engine/scenario.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 
@@ -58,7 +58,7 @@ struct ProgressLines {
 };
 
 // Mean wall time per step of each stage (engine/step.h), on stderr when --json is given
-void print_profile(const engine::RunResult& r, bool json) {
+void print_profile(const sim::RunResult& r, bool json) {
   FILE* out = json ? stderr : stdout;
   const double n = r.steps > 0 ? double(r.steps) : 1.0;
   const engine::StepProfile& p = r.profile;
@@ -153,7 +153,7 @@ int cmd_run(const std::vector<std::string>& args) {
         "every vessel", "any manoeuvre",           "turning circle",           "zig-zag",
         "stopping",     "restrained, regular sea", "restrained, irregular sea"};
     std::printf("%-26s %-5s %-26s %s\n", "metric", "unit", "vessels", "meaning");
-    for (const engine::MetricDef& m : engine::metric_table())
+    for (const sim::MetricDef& m : sim::metric_table())
       std::printf("%-26s %-5s %-26s %s\n", m.name, m.unit, scope[static_cast<int>(m.scope)],
                   m.description);
     return 0;
@@ -174,10 +174,10 @@ int cmd_run(const std::vector<std::string>& args) {
     duration = a.number("duration");
     if (!(duration > 0.0)) throw UsageError("run: --duration: must be > 0");
   }
-  const engine::Scenario s = config::load_scenario(a.positionals()[0]);
+  const sim::Scenario s = config::load_scenario(a.positionals()[0]);
   for (const auto& v : s.vessels)
     for (const auto& w : v.hull->warnings) std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
-  for (const auto& w : engine::time_step_warnings(s))
+  for (const auto& w : sim::time_step_warnings(s))
     std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
   if (!s.traffic.empty())
     std::fprintf(stderr,
@@ -198,7 +198,7 @@ int cmd_run(const std::vector<std::string>& args) {
                  "seaway: note: run: %s: outputs.recording is empty: nothing will be recorded\n",
                  s.file.c_str());
 
-  engine::RunOptions ro;
+  sim::RunOptions ro;
   ro.out_dir = out;
   ro.duration_s = duration;
   if (a.given("threads")) {
@@ -220,7 +220,7 @@ int cmd_run(const std::vector<std::string>& args) {
     ro.progress = progress_bar;
   else if (!quiet)
     ro.progress = ProgressLines{};
-  const engine::RunResult r = engine::run_scenario(s, ro);
+  const sim::RunResult r = sim::run_scenario(s, ro);
   if (tty) std::fprintf(stderr, "\n");
   const int sig = interrupt_signal();
   if ((net || sig != 0) && !r.summary.empty()) {
@@ -233,7 +233,7 @@ int cmd_run(const std::vector<std::string>& args) {
     write_file_atomic(r.summary, j.dump(2) + "\n");
   }
   if (a.flag_set("json")) {
-    nlohmann::json j = nlohmann::json::parse(engine::summary_json(s, r));
+    nlohmann::json j = nlohmann::json::parse(sim::summary_json(s, r));
     if (net) j["net"] = net->summary_json();
     std::printf("%s\n", j.dump(2).c_str());
   } else {

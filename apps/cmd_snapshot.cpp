@@ -15,7 +15,7 @@
 #include "apps/commands.h"
 #include "apps/snapshot_scene.h"
 #include "core/error.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 #include "ocean/angles.h"
 #include "render/cameras.h"
 #include "render/context.h"
@@ -136,7 +136,7 @@ int cmd_snapshot(const std::vector<std::string>& args) {
   check_writable(out);
 
   const auto t_setup = Clock::now();
-  engine::Scenario scenario;
+  sim::Scenario scenario;
   try {
     scenario = load_app_scenario(a.positionals().empty() ? std::string() : a.positionals()[0],
                                  a.given("sea-file") ? a.str("sea-file") : std::string(), heading);

@@ -47,7 +47,7 @@ render::MeshData generic_hull_mesh(const Eigen::Vector3d& s) {
   return m;
 }
 
-std::unique_ptr<DriveNet> DriveNet::from_args(const ArgParser& a, const engine::Scenario& s) {
+std::unique_ptr<DriveNet> DriveNet::from_args(const ArgParser& a, const sim::Scenario& s) {
   std::unique_ptr<NetOut> out = NetOut::from_args(a, s);
   if (!out) return nullptr;
   std::unique_ptr<DriveNet> n(new DriveNet());

@@ -24,7 +24,7 @@ void declare_drive_net_flags(ArgParser& a);
 class DriveNet {
  public:
   /// nullptr without --dis and --nmea.
-  static std::unique_ptr<DriveNet> from_args(const ArgParser& a, const engine::Scenario& s);
+  static std::unique_ptr<DriveNet> from_args(const ArgParser& a, const sim::Scenario& s);
   /// After the frame's physics: send (on new simulation time), receive, expire.
   void update(const DriveSim& sim);
   /// Remote entities' instances (their mesh registered with r on first use).

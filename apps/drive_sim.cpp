@@ -9,7 +9,7 @@
 #include "buoyancy/encounter.h"
 #include "config/hull_json.h"
 #include "core/error.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
 
@@ -48,18 +48,18 @@ std::string telemetry_csv_row(const TelemetrySample& s) {
 DriveSim::DriveSim(const DriveOptions& opts)
     : DriveSim(load_app_scenario(opts.scenario, opts.sea_file, opts.heading_deg)) {}
 
-DriveSim::DriveSim(const engine::Scenario& scenario) : scenario_(scenario) {
+DriveSim::DriveSim(const sim::Scenario& scenario) : scenario_(scenario) {
   spec_ = scenario_.sea;
-  field_ = engine::scenario_wave_field(scenario_);
+  field_ = sim::scenario_wave_field(scenario_);
   rho_ = field_->options().density_kg_m3;
   g_ = engine::WorldOptions{}.gravity_m_s2;
-  for (const engine::VesselSpec& v : scenario_.traffic)
+  for (const sim::VesselSpec& v : scenario_.traffic)
     traffic_.push_back({v.name, v.hull, v.database, Eigen::Vector2d(v.x_m, v.y_m), v.heading_rad,
                         v.speed_m_s});
   reset();
 }
 
-void DriveSim::add_vessel(const engine::VesselSpec& spec, bool spawned) {
+void DriveSim::add_vessel(const sim::VesselSpec& spec, bool spawned) {
   sw_->add_vessel(spec);  // pose, speed, database, restraint, helm settled: as seaway run
   Vessel v;
   v.name = spec.name;
@@ -78,15 +78,15 @@ void DriveSim::add_vessel(const engine::VesselSpec& spec, bool spawned) {
 void DriveSim::reset() {
   // the one scenario → World builder, on the sea drive shows (the scenario's, or the one set
   // live); the physics vessels of the scenario, spawned ones dropped
-  engine::Scenario s = scenario_;
+  sim::Scenario s = scenario_;
   s.vessels.clear();
-  auto sw = std::make_unique<engine::ScenarioWorld>(s, field_);
+  auto sw = std::make_unique<sim::ScenarioWorld>(s, field_);
   sw_.swap(sw);  // the old world goes before the spawned hulls it refers to
   sw.reset();
   vessels_.clear();
   for (auto& [key, e] : rao_) e.linear_since_s = -1e300;  // time restarts: no blend across it
   spawn_count_ = 0;
-  for (const engine::VesselSpec& v : scenario_.vessels) add_vessel(v, false);
+  for (const sim::VesselSpec& v : scenario_.vessels) add_vessel(v, false);
   selected_ = 0;
 }
 
@@ -144,7 +144,7 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
     }
   }
   if (!spot) throw Error("drive: spawn: no clear spot near '" + sel().name + "'");
-  engine::VesselSpec spec;
+  sim::VesselSpec spec;
   std::string name;
   do {
     name = hull->name + "_" + std::to_string(++spawn_count_);

@@ -20,11 +20,11 @@
 
 #include "apps/vessel_art.h"
 #include "buoyancy/hull.h"
-#include "engine/helm.h"
-#include "engine/manoeuvres.h"
-#include "engine/scenario.h"
-#include "engine/scenario_world.h"
-#include "engine/schedule.h"
+#include "sim/helm.h"
+#include "sim/manoeuvres.h"
+#include "sim/scenario.h"
+#include "sim/scenario_world.h"
+#include "sim/schedule.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
 #include "ocean/wave_field.h"
@@ -77,7 +77,7 @@ struct DriveOptions {
 class DriveSim {
  public:
   explicit DriveSim(const DriveOptions& opts = {});
-  explicit DriveSim(const engine::Scenario& scenario);
+  explicit DriveSim(const sim::Scenario& scenario);
   DriveSim(const DriveSim&) = delete;
   DriveSim& operator=(const DriveSim&) = delete;
 
@@ -127,7 +127,7 @@ class DriveSim {
   void set_sea(const ocean::SeaStateSpec& spec);
   const ocean::SeaStateSpec& sea_spec() const { return spec_; }
   std::shared_ptr<const ocean::WaveField> field() const { return field_; }
-  const engine::Scenario& scenario() const { return scenario_; }
+  const sim::Scenario& scenario() const { return scenario_; }
 
   // --- state --------------------------------------------------------------------------------
   TelemetrySample sample() const { return sample(selected_); }
@@ -166,11 +166,11 @@ class DriveSim {
   };
   const Vessel& sel() const { return vessels_.at(selected_); }
   Vessel& sel() { return vessels_.at(selected_); }
-  const engine::Helm& helm() const { return sw_->helms().at(selected_); }
+  const sim::Helm& helm() const { return sw_->helms().at(selected_); }
   void take_helm(const engine::Controls& c);  // the selected vessel leaves its schedule
-  /// Adds spec to the world (engine::ScenarioWorld::add_vessel, as every command does) and
+  /// Adds spec to the world (sim::ScenarioWorld::add_vessel, as every command does) and
   /// its entry to vessels_.
-  void add_vessel(const engine::VesselSpec& spec, bool spawned);
+  void add_vessel(const sim::VesselSpec& spec, bool spawned);
   /// The hull's RAO vessel: the closed form at once, the linear model (with roll, from the
   /// hull's database) once its background build is done; null when neither applies.
   const RaoShip* rao_for(const std::shared_ptr<const buoyancy::Hull>& h,
@@ -190,12 +190,12 @@ class DriveSim {
                                                 const Eigen::Vector2d& xy, double heading_rad,
                                                 double speed_m_s, double t) const;
 
-  engine::Scenario scenario_;
+  sim::Scenario scenario_;
   ocean::SeaStateSpec spec_;
   std::shared_ptr<const ocean::WaveField> field_;
   // the World with its helms, built by the one scenario → World builder; its helms()[i]
   // drives vessels_[i] (engine/helm.h)
-  std::unique_ptr<engine::ScenarioWorld> sw_;
+  std::unique_ptr<sim::ScenarioWorld> sw_;
   std::vector<Vessel> vessels_;
   std::vector<TrafficShip> traffic_;
   mutable std::map<std::string, RaoEntry> rao_;  // by hull name|source

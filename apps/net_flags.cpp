@@ -8,8 +8,8 @@
 
 #include "apps/vessel_art.h"
 #include "core/error.h"
-#include "engine/recorder.h"
-#include "engine/runner.h"
+#include "sim/recorder.h"
+#include "sim/runner.h"
 #include "ocean/constants.h"
 
 namespace seaway::apps {
@@ -87,21 +87,21 @@ double start_utc_from(const ArgParser& a) {
   return net::parse_utc(a.str("start-time"), "--start-time");
 }
 
-net::GeoOrigin origin_for(const ArgParser& a, const engine::Scenario& s) {
+net::GeoOrigin origin_for(const ArgParser& a, const sim::Scenario& s) {
   if (a.given("origin") || !s.geo.given) return origin_from(a);
   return {s.geo.origin_lat_deg, s.geo.origin_lon_deg, s.geo.origin_height_m};
 }
 
-double start_utc_for(const ArgParser& a, const engine::Scenario& s) {
+double start_utc_for(const ArgParser& a, const sim::Scenario& s) {
   if (a.given("start-time") || s.geo.start_utc.empty()) return start_utc_from(a);
   return net::parse_utc(s.geo.start_utc, s.file + ": geo.start_utc");
 }
 
-std::vector<net::EntityId> entity_ids_for(const ArgParser& a, const engine::Scenario& s) {
+std::vector<net::EntityId> entity_ids_for(const ArgParser& a, const sim::Scenario& s) {
   const std::vector<double> id = numbers(a.str("dis-id"), "--dis-id", ':', 3, 3);
   const int site = ranged(id[0], 0, 65535, "--dis-id"), app = ranged(id[1], 0, 65535, "--dis-id"),
             first = ranged(id[2], 1, 65534, "--dis-id");
-  std::vector<const engine::VesselSpec*> all;
+  std::vector<const sim::VesselSpec*> all;
   for (const auto& v : s.vessels) all.push_back(&v);
   for (const auto& v : s.traffic) all.push_back(&v);
   if (first + all.size() - 1 > 65534)
@@ -125,7 +125,7 @@ std::vector<net::EntityId> entity_ids_for(const ArgParser& a, const engine::Scen
 }
 
 struct NetOut::Traffic {
-  const engine::VesselSpec* spec = nullptr;
+  const sim::VesselSpec* spec = nullptr;
   std::unique_ptr<RaoShip> rao;
   bool has_prev = false;
   double t_prev = 0.0;
@@ -134,7 +134,7 @@ struct NetOut::Traffic {
 
 NetOut::NetOut() = default;
 
-std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const engine::Scenario& s) {
+std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const sim::Scenario& s) {
   if (!a.given("dis") && !a.given("nmea")) return nullptr;
   std::unique_ptr<NetOut> o(new NetOut());
   o->frame_ = net::LocalFrame(origin_for(a, s));
@@ -143,7 +143,7 @@ std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const engine::Scen
   for (const auto& v : s.traffic) o->names_.push_back(v.name);
   o->real_time_ = a.flag_set("real-time");
   if (!s.traffic.empty()) {
-    o->field_ = engine::scenario_wave_field(s);
+    o->field_ = sim::scenario_wave_field(s);
     for (const auto& v : s.traffic) {
       auto t = std::make_unique<Traffic>();
       t->spec = &v;
@@ -213,7 +213,7 @@ std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const engine::Scen
                    "roll_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,ecef_x_m,ecef_y_m,"
                    "ecef_z_m,psi_rad,theta_rad,phi_rad,timestamp\n");
       o->dis_->on_sent = [p = o.get()](const net::SentRecord& r) {
-        const engine::Attitude at = engine::attitude_of(r.pose.R_WB);
+        const sim::Attitude at = sim::attitude_of(r.pose.R_WB);
         const auto& q = r.pdu;
         std::fprintf(p->dis_log_,
                      "%.17g,%d,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
@@ -280,7 +280,7 @@ void NetOut::step(const engine::World& w) {
   }
   for (std::size_t k = 0; k < traffic_.size(); ++k) {
     Traffic& tr = *traffic_[k];
-    const engine::VesselSpec& v = *tr.spec;
+    const sim::VesselSpec& v = *tr.spec;
     const Eigen::Vector2d dir(std::sin(v.heading_rad), std::cos(v.heading_rad));
     const Eigen::Vector2d xy = Eigen::Vector2d(v.x_m, v.y_m) + v.speed_m_s * t * dir;
     const HullPose hp = tr.rao->pose(xy, v.heading_rad, v.speed_m_s, t);

@@ -11,7 +11,7 @@
 
 #include "apps/cli.h"
 #include "buoyancy/panel_forces.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 #include "engine/world.h"
 #include "net/dis_sender.h"
 #include "net/geodesy.h"
@@ -31,21 +31,21 @@ net::GeoOrigin origin_from(const ArgParser& a);
 double start_utc_from(const ArgParser& a);
 /// The origin and start time of a scenario run: the flag when given, else the scenario's
 /// "geo" block, else the flag's default.
-net::GeoOrigin origin_for(const ArgParser& a, const engine::Scenario& s);
-double start_utc_for(const ArgParser& a, const engine::Scenario& s);
+net::GeoOrigin origin_for(const ArgParser& a, const sim::Scenario& s);
+double start_utc_for(const ArgParser& a, const sim::Scenario& s);
 /// The DIS entity ID of each vessel (physics vessels, then traffic): its scenario
 /// "dis_entity_id" when given, else SITE:APP:FIRST + index from --dis-id. Duplicates rejected.
-std::vector<net::EntityId> entity_ids_for(const ArgParser& a, const engine::Scenario& s);
+std::vector<net::EntityId> entity_ids_for(const ArgParser& a, const sim::Scenario& s);
 
 class NetOut {
  public:
   /// nullptr when neither --dis nor --nmea was given. Vessels: the scenario's physics vessels
   /// then its traffic, entity numbers first, first + 1, … (--dis-id SITE:APP:FIRST).
-  static std::unique_ptr<NetOut> from_args(const ArgParser& a, const engine::Scenario& s);
+  static std::unique_ptr<NetOut> from_args(const ArgParser& a, const sim::Scenario& s);
   ~NetOut();
   /// Vessel i (physics vessels, then traffic) after a step at simulation time t.
   void update(int i, double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
-  /// After a step of seaway run (engine::RunOptions::on_step): every physics vessel of the
+  /// After a step of seaway run (sim::RunOptions::on_step): every physics vessel of the
   /// world, then the traffic on its straight course with its closed-form RAO heave and pitch
   /// (twist from the change of pose over the step). With --real-time, waits until the wall
   /// clock has caught up with the simulation time.

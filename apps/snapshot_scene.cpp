@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
 
@@ -26,7 +26,7 @@ std::string seconds(double t) {
 SnapshotScene::SnapshotScene(const SnapshotOptions& opts)
     : SnapshotScene(load_app_scenario("", ""), opts) {}
 
-SnapshotScene::SnapshotScene(const engine::Scenario& scenario, const SnapshotOptions& opts)
+SnapshotScene::SnapshotScene(const sim::Scenario& scenario, const SnapshotOptions& opts)
     : scenario_(scenario), ghost_offset_m_(opts.ghost_offset_m) {
   SEAWAY_CHECK(!opts.times_s.empty(), "snapshot: no times to capture");
   std::vector<double> want = opts.times_s;
@@ -35,14 +35,14 @@ SnapshotScene::SnapshotScene(const engine::Scenario& scenario, const SnapshotOpt
     if (!(t >= 0.0) || t > scenario_.duration_s + 1e-9)
       throw Error(scenario_.file + ": time " + seconds(t) + " is outside the scenario's " +
                   "duration [0, " + seconds(scenario_.duration_s) + "] (world.duration_s)");
-  field_ = engine::scenario_wave_field(scenario_);
+  field_ = sim::scenario_wave_field(scenario_);
   const double rho = field_->options().density_kg_m3, g = ocean::kGravity;
 
-  // the physics: engine::run_scenario with a hook that captures every vessel at each time
+  // the physics: sim::run_scenario with a hook that captures every vessel at each time
   // (the first step whose time reaches it)
   std::size_t next = 0;
   const double eps = 1e-9;
-  engine::RunOptions ro;
+  sim::RunOptions ro;
   ro.field = field_;  // the sea drawn is the sea simulated
   ro.on_step = [&](const engine::World& w) {
     while (next < want.size() && w.time() >= want[next] - eps) {
@@ -61,7 +61,7 @@ SnapshotScene::SnapshotScene(const engine::Scenario& scenario, const SnapshotOpt
     return next < want.size();
   };
   const auto t0 = std::chrono::steady_clock::now();
-  const engine::RunResult res = engine::run_scenario(scenario_, ro);
+  const sim::RunResult res = sim::run_scenario(scenario_, ro);
   physics_wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!res.ok) throw Error(scenario_.file + ": run stopped: " + res.error);
   SEAWAY_CHECK(next == want.size(), "snapshot: the run ended before the last time");
@@ -100,7 +100,7 @@ HullPose SnapshotScene::vessel_pose(std::size_t i, double t) const {
 }
 
 HullPose SnapshotScene::traffic_pose(std::size_t i, double t) const {
-  const engine::VesselSpec& v = scenario_.traffic.at(i);
+  const sim::VesselSpec& v = scenario_.traffic.at(i);
   const Eigen::Vector2d dir(std::sin(v.heading_rad), std::cos(v.heading_rad));
   const Eigen::Vector2d xy = Eigen::Vector2d(v.x_m, v.y_m) + v.speed_m_s * t * dir;
   return traffic_rao_.at(i)->pose(xy, v.heading_rad, v.speed_m_s, t);

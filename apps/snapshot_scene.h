@@ -1,7 +1,7 @@
 #pragma once
 // The scene of `seaway snapshot`: a scenario (the bundled default_drive — the driving ship
 // ship120 under way in a moderate sea with RAO-driven traffic — or any scenario file) whose
-// physics is run headless by engine::run_scenario up to the requested times (its per-step hook
+// physics is run headless by sim::run_scenario up to the requested times (its per-step hook
 // captures every vessel's pose), then drawn: every physics vessel at its pose (two-tone hull
 // split at its calm-water line, its visual mesh when it has one), every RAO-driven traffic
 // vessel on its course, and beside the first (driving) vessel its kinematic RAO vessel as a
@@ -17,7 +17,7 @@
 
 #include "apps/vessel_art.h"
 #include "buoyancy/hull.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 #include "ocean/wave_field.h"
 #include "render/cameras.h"
 #include "render/ocean_view.h"
@@ -46,7 +46,7 @@ class SnapshotScene {
  public:
   /// Runs the scenario's physics up to the last of opts.times_s. Throws seaway::Error when a
   /// time lies outside [0, duration] or the run stops on a non-finite state.
-  SnapshotScene(const engine::Scenario& scenario, const SnapshotOptions& opts = {});
+  SnapshotScene(const sim::Scenario& scenario, const SnapshotOptions& opts = {});
   /// The bundled default scenario.
   explicit SnapshotScene(const SnapshotOptions& opts = {});
   SnapshotScene(const SnapshotScene&) = delete;
@@ -62,7 +62,7 @@ class SnapshotScene {
   render::Camera camera(render::CameraMode mode) const;
   render::Camera camera(render::CameraMode mode, double t_s) const;
 
-  const engine::Scenario& scenario() const { return scenario_; }
+  const sim::Scenario& scenario() const { return scenario_; }
   /// The first (driving) vessel's hull.
   const buoyancy::Hull& hull() const { return *scenario_.vessels.front().hull; }
   const ocean::WaveField& field() const { return *field_; }
@@ -89,7 +89,7 @@ class SnapshotScene {
  private:
   std::size_t frame_index(double t_s) const;
 
-  engine::Scenario scenario_;
+  sim::Scenario scenario_;
   std::shared_ptr<const ocean::WaveField> field_;
   double ghost_offset_m_ = 0.0, physics_wall_s_ = 0.0;
   std::vector<double> times_;

@@ -10,7 +10,7 @@
 #include "config/scenario_json.h"
 #include "config/sea_state_json.h"
 #include "core/error.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "hydro/linear_model.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
@@ -40,9 +40,9 @@ double length_scale(const buoyancy::Hull& h) {
 
 }  // namespace
 
-engine::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
+sim::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
                                    double heading_deg) {
-  engine::Scenario s =
+  sim::Scenario s =
       config::load_scenario(name_or_path.empty() ? kDefaultScenario : name_or_path);
   if (!sea_file.empty()) s.sea = config::load_sea_state_file(sea_file);
   if (std::isfinite(heading_deg)) s.vessels.front().heading_rad = ocean::deg_to_rad(heading_deg);
@@ -90,10 +90,10 @@ void split_at(const buoyancy::TriMesh& m, double z, render::MeshData& below,
 }
 
 RestPose rest_pose(const buoyancy::Hull& hull, double rho, double g) {
-  engine::VesselSpec v;
+  sim::VesselSpec v;
   v.hull = std::shared_ptr<const buoyancy::Hull>(&hull, [](const buoyancy::Hull*) {});
   v.heading_rad = 0.5 * M_PI;  // east: Rz = identity
-  const buoyancy::Pose p = engine::initial_pose(v, rho, g);
+  const buoyancy::Pose p = sim::initial_pose(v, rho, g);
   RestPose r;
   r.R_att = p.R_WB;
   r.z_G_m = p.p_WB.z();

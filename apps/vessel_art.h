@@ -21,7 +21,7 @@
 #include "buoyancy/hull.h"
 #include "buoyancy/rao_table.h"
 #include "buoyancy/rao_vessel.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 #include "hydro/linear_model.h"
 #include "ocean/wave_field.h"
 #include "render/cameras.h"
@@ -36,7 +36,7 @@ inline constexpr const char* kDefaultScenario = "default_drive";
 /// Loads a scenario for drive or snapshot: name_or_path "" = the bundled default;
 /// sea_file (non-empty) replaces its sea; a finite heading_deg replaces the first physics
 /// vessel's initial heading (compass degrees).
-engine::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
+sim::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
                                    double heading_deg = NAN);
 
 /// A pose for drawing: the hull frame H (origin on the keel amidships) in the world.
@@ -61,7 +61,7 @@ render::MeshData to_mesh_data(const buoyancy::TriMesh& m);
 void split_at(const buoyancy::TriMesh& m, double z, render::MeshData& below,
               render::MeshData& above);
 
-/// The calm-water rest pose of a hull heading east at the origin (engine::initial_pose, the
+/// The calm-water rest pose of a hull heading east at the origin (sim::initial_pose, the
 /// free-floating equilibrium in water of density rho): R_WB and G's height.
 struct RestPose {
   Eigen::Matrix3d R_att = Eigen::Matrix3d::Identity();  ///< attitude (trim, heel) [-]

@@ -21,8 +21,8 @@
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
 #include "core/thread_pool.h"
-#include "engine/runner.h"
-#include "engine/scenario.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
 
@@ -64,13 +64,13 @@ void EngineWorld_ships(benchmark::State& st) {
     wo.pool = &*pool;
   }
   engine::World w(sea32(), wo);
-  engine::VesselSpec v;
+  sim::VesselSpec v;
   v.hull = std::shared_ptr<const buoyancy::Hull>(&ship(), [](const buoyancy::Hull*) {});
   for (int i = 0; i < n; ++i) {
     v.x_m = 400.0 * (i % 5);
     v.y_m = 300.0 * (i / 5);
     v.heading_rad = 0.5;
-    const buoyancy::Pose p = engine::initial_pose(v, 1025, 9.81);
+    const buoyancy::Pose p = sim::initial_pose(v, 1025, 9.81);
     buoyancy::Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
     const int k = w.add_vessel(ship_vessel(), "s" + std::to_string(i), p, tw);

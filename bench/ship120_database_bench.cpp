@@ -13,7 +13,7 @@
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
 #include "config/hydro/loader.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
 
@@ -36,10 +36,10 @@ void Ship120Database(benchmark::State& st) {
     return;
   }
   engine::World w(sea());
-  engine::VesselSpec v;
+  sim::VesselSpec v;
   v.hull = std::shared_ptr<const buoyancy::Hull>(&ship(), [](const buoyancy::Hull*) {});
   v.heading_rad = 0.5;
-  const buoyancy::Pose p = engine::initial_pose(v, 1025, 9.81);
+  const buoyancy::Pose p = sim::initial_pose(v, 1025, 9.81);
   buoyancy::Twist tw;
   tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
   const int k = w.add_vessel(bench::ship120(), bench::ship120_vessel().actuators,

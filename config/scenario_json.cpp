@@ -11,14 +11,15 @@
 #include "config/sea_state_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "engine/linear_metrics.h"
-#include "engine/metrics.h"
-#include "engine/recorder.h"
+#include "sim/linear_metrics.h"
+#include "sim/metrics.h"
+#include "sim/recorder.h"
 #include "ocean/constants.h"
 
 namespace seaway::config {
 
 using namespace engine;
+using namespace sim;
 
 namespace {
 

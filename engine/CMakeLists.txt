@@ -1,6 +1,6 @@
 # engine: the Bullet world (double precision). The only module that sees bt* types.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-seaway_module(engine DEPS seaway::hydro seaway::buoyancy seaway::ocean PRIVATE_DEPS PkgConfig::BULLET nlohmann_json::nlohmann_json)
+seaway_module(engine DEPS seaway::hydro seaway::buoyancy seaway::ocean PRIVATE_DEPS PkgConfig::BULLET)
 
 # The Wageningen B-series polynomial terms are compiled in from the reference table
 # (assets/reference/wageningen_b_series_coefficients.csv), so they are never retyped.

@@ -13,7 +13,6 @@
 
 namespace seaway::engine {
 
-struct Scenario;
 
 /// Loose bounds that no physical motion of this hull in this sea reaches; a state beyond them
 /// is a numerical blow-up.
@@ -30,17 +29,5 @@ struct PlausibilityBounds {
 /// The bounds for a hull in a wave field, moving initially at speed_m_s.
 PlausibilityBounds plausibility_bounds(const ocean::WaveField& field, const buoyancy::Hull& hull,
                                        double speed_m_s, double g_m_s2);
-
-/// Fewer substeps than this per period count as not resolving it.
-inline constexpr double kMinSubstepsPerPeriod = 20.0;
-
-/// One warning line per vessel whose undamped heave, roll or pitch period
-/// 2π √((M + A)_jj / C_jj) (hydrostatic stiffness at the calm-water equilibrium, the hull's
-/// constant added mass, so the estimate is a lower bound when the added mass is larger) spans
-/// fewer than kMinSubstepsPerPeriod time steps, and one when the sea's shortest wave (its
-/// highest component frequency, met at the vessel's initial speed in head seas: ω_e = ω + k U)
-/// does. Text: "<file>: time_step_s 0.05 s: only 2.3 steps per heave period 0.116 s of vessel
-/// 'ball' (at least 20 resolve it)".
-std::vector<std::string> time_step_warnings(const Scenario& s);
 
 }  // namespace seaway::engine

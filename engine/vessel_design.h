@@ -4,7 +4,7 @@
 // (engine::ActuatorSpecs) and the hydrodynamic database its spec resolves to (imported, or
 // computed by strip theory; resolved by the reader, so every World built from the same file
 // has the same physics). Read by config::load_vessel / read_vessel (config/hull_json.h);
-// engine::World::add_vessel and engine::run_towing_case take one. Not to be confused with
+// engine::World::add_vessel and sim::run_towing_case take one. Not to be confused with
 // engine::VesselDef (engine/step.h), the per-vessel model a World builds from it.
 #include <memory>
 

@@ -57,7 +57,7 @@ class World {
   /// twist along the body x; without (nullptr), the hull's constant estimates.
   int add_vessel(const VesselDesign& vessel, const std::string& name, const buoyancy::Pose& pose,
                  const buoyancy::Twist& twist = {});
-  /// The same with the parts of a design apart (a scenario's vessel: engine::VesselSpec).
+  /// The same with the parts of a design apart (a scenario's vessel: sim::VesselSpec).
   /// The database is not defaulted: a caller says which one (nullptr: constant estimates).
   int add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
                  std::shared_ptr<const hydro::Database> database, const std::string& name,

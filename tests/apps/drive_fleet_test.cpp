@@ -13,13 +13,13 @@
 #include "config/hull_json.h"
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "ocean/angles.h"
 
 namespace seaway::apps {
 namespace {
 
-engine::Scenario scenario(const std::string& text) {
+sim::Scenario scenario(const std::string& text) {
   return config::read_scenario(nlohmann::json::parse(text), "t.json", buoyancy::asset_dir());
 }
 
@@ -95,9 +95,9 @@ TEST(DriveFleet, ASpawnedVesselFloatsAtItsEquilibriumClearOfTheOthers) {
     }
   EXPECT_LT((sim.vessel_state(k).pose.p_WB - g0).head<2>().norm(), 400.0);
   // its equilibrium in the world's water, the selected vessel's heading
-  engine::VesselSpec spec;
+  sim::VesselSpec spec;
   spec.hull = std::make_shared<buoyancy::Hull>(config::load_hull("box_barge"));
-  const buoyancy::Pose eq = engine::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
+  const buoyancy::Pose eq = sim::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
   EXPECT_NEAR(sim.vessel_state(k).pose.p_WB.z(), eq.p_WB.z(), 1e-9);
   EXPECT_NEAR(ocean::wrap_pi(ocean::compass_heading_of(sim.vessel_state(k).pose.R_WB)), 0.0, 1e-9);
   // 20 s later (calm water): still floating there, level, at rest

@@ -18,7 +18,7 @@
 
 #include "apps/drive_sim.h"
 #include "config/scenario_json.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "ocean/angles.h"
 
 namespace seaway::apps {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "config/scenario_json.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "engine/scenario.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 namespace {
@@ -26,8 +26,8 @@ ocean::SeaStateSpec calm_regular() {
 }
 
 // ship120 at rest heading 030 in the default sea (the default scenario has her under way)
-engine::Scenario at_rest() {
-  engine::Scenario s = config::load_scenario("default_drive");
+sim::Scenario at_rest() {
+  sim::Scenario s = config::load_scenario("default_drive");
   s.vessels[0].speed_m_s = 0.0;
   s.vessels[0].controls = {};
   return s;

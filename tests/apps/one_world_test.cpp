@@ -2,7 +2,7 @@
 // One way from a scenario to a running World (engine/scenario_world.h, issue 24): every command
 // builds the same physics from the same scenario. Checked on the bundled default_drive (ship120
 // with its strip-theory database, under way in a JONSWAP sea):
-//  - the drive simulation stepped headless and engine::run_scenario (seaway run, regress and
+//  - the drive simulation stepped headless and sim::run_scenario (seaway run, regress and
 //    snapshot) give bit-identical trajectories for 60 s;
 //  - the World of every command — run, drive (also a vessel spawned in drive) and rao's
 //    towing tank — gives a hull with a database its radiation and diffraction elements, and
@@ -16,9 +16,9 @@
 #include "apps/drive_sim.h"
 #include "config/hull_json.h"
 #include "config/scenario_json.h"
-#include "engine/runner.h"
-#include "engine/scenario_world.h"
-#include "engine/towing_tank.h"
+#include "sim/runner.h"
+#include "sim/scenario_world.h"
+#include "sim/towing_tank.h"
 
 namespace seaway::apps {
 namespace {
@@ -40,20 +40,20 @@ struct Sample {
 };
 
 TEST(OneWorld, DriveAndRunGiveBitIdenticalTrajectories) {
-  const engine::Scenario s = config::load_scenario("default_drive");
+  const sim::Scenario s = config::load_scenario("default_drive");
   ASSERT_NE(s.vessels.front().database, nullptr) << "ship120 names a strip-theory database";
   const double T = 60.0;
   const long long n = std::llround(T / s.time_step_s);
 
   std::vector<Sample> run;
-  engine::RunOptions ro;
+  sim::RunOptions ro;
   ro.duration_s = T;
   ro.on_step = [&](const engine::World& w) {
     const engine::VesselState st = w.state(0);
     run.push_back({w.time(), st.pose.p_WB, st.twist.v_WB, st.twist.w_WB, st.pose.R_WB});
     return true;
   };
-  const engine::RunResult r = engine::run_scenario(s, ro);
+  const sim::RunResult r = sim::run_scenario(s, ro);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(run.size(), std::size_t(n + 1));
 
@@ -77,19 +77,19 @@ TEST(OneWorld, DriveAndRunGiveBitIdenticalTrajectories) {
 }
 
 TEST(OneWorld, EveryCommandsWorldHasTheDatabaseElements) {
-  const engine::Scenario s = config::load_scenario("default_drive");
+  const sim::Scenario s = config::load_scenario("default_drive");
   ASSERT_NE(s.vessels.front().database, nullptr);
   for (const auto& t : s.traffic) EXPECT_NE(t.database, nullptr) << t.name << " (its ghost's)";
 
-  // seaway run, regress, snapshot: engine::run_scenario
+  // seaway run, regress, snapshot: sim::run_scenario
   std::vector<std::string> run_names;
-  engine::RunOptions ro;
+  sim::RunOptions ro;
   ro.duration_s = 0.05;
   ro.on_step = [&](const engine::World& w) {
     run_names = element_names(w, 0);
     return false;
   };
-  ASSERT_TRUE(engine::run_scenario(s, ro).ok);
+  ASSERT_TRUE(sim::run_scenario(s, ro).ok);
   EXPECT_TRUE(has(run_names, "radiation"));
   EXPECT_TRUE(has(run_names, "diffraction"));
 
@@ -104,11 +104,11 @@ TEST(OneWorld, EveryCommandsWorldHasTheDatabaseElements) {
   // seaway rao's towing tank, for the main job's hull
   const engine::VesselDesign wigley = config::load_vessel("wigley3");
   ASSERT_NE(wigley.database, nullptr) << "wigley3 names a strip-theory database";
-  engine::TowingCase c;
+  sim::TowingCase c;
   c.speed_m_s = 1.0;
   c.omega_rad_s = 4.0;
-  const engine::TowingSetup setup = engine::towing_setup(wigley, c);
-  const engine::ScenarioWorld tank(setup.scenario, setup.field);
+  const sim::TowingSetup setup = sim::towing_setup(wigley, c);
+  const sim::ScenarioWorld tank(setup.scenario, setup.field);
   const std::vector<std::string> tank_names = element_names(tank.world(), 0);
   EXPECT_TRUE(has(tank_names, "radiation"));
   EXPECT_TRUE(has(tank_names, "diffraction"));

@@ -16,7 +16,7 @@
 #include "buoyancy/mesh_io.h"
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "engine/runner.h"
+#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -220,16 +220,16 @@ TEST(SnapshotScenario, PosesAtTAreTheRecordedOnesAndTheSecondVesselIsDrawnThere)
     ],
     "outputs": {"recording": "rec.csv", "interval_s": 0.5, "summary": ""}
   })");
-  const engine::Scenario s = config::read_scenario(j, "two.json", buoyancy::asset_dir());
+  const sim::Scenario s = config::read_scenario(j, "two.json", buoyancy::asset_dir());
   ASSERT_EQ(s.vessels.size(), 2u);
   ASSERT_EQ(s.traffic.size(), 1u);
   const double T = 12.0;
   // what seaway run records (the same runner)
   const auto dir = std::filesystem::path(::testing::TempDir()) / "seaway_snapshot_two";
   std::filesystem::create_directories(dir);
-  engine::RunOptions ro;
+  sim::RunOptions ro;
   ro.out_dir = dir;
-  ASSERT_TRUE(engine::run_scenario(s, ro).ok);
+  ASSERT_TRUE(sim::run_scenario(s, ro).ok);
   const testing::CsvTable rec = testing::read_csv((dir / "rec.csv").string());
   std::size_t row = 0;
   while (row < rec.rows.size() && std::abs(rec.rows[row][rec.col("time_s")] - T) > 1e-6) ++row;
@@ -281,7 +281,7 @@ TEST(SnapshotScenario, PosesAtTAreTheRecordedOnesAndTheSecondVesselIsDrawnThere)
 }
 
 TEST(SnapshotScenario, ATimePastTheDurationIsRefused) {
-  engine::Scenario s = config::load_scenario("box_barge_waves");
+  sim::Scenario s = config::load_scenario("box_barge_waves");
   SnapshotOptions o;
   o.times_s = {s.duration_s + 1.0};
   try {

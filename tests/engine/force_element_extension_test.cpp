@@ -16,7 +16,7 @@
 
 #include "buoyancy/hydrostatics.h"
 #include "config/hull_json.h"
-#include "engine/recorder.h"
+#include "sim/recorder.h"
 #include "engine/world.h"
 
 namespace seaway::engine {
@@ -65,7 +65,7 @@ TEST(ForceElementExtension, AToyElementShowsUpEverywhereByItself) {
 
   const std::filesystem::path file = std::filesystem::temp_directory_path() /
                                      ("seaway_toy_element_" + std::to_string(::getpid()) + ".csv");
-  Recorder rec(file, w);
+  sim::Recorder rec(file, w);
   w.step();
   rec.record(w);
   rec.commit();

@@ -17,7 +17,7 @@
 #include "config/hull_json.h"
 #include "config/hydro/hulme.h"
 #include "config/hydro/loader.h"
-#include "engine/towing_tank.h"
+#include "sim/towing_tank.h"
 
 namespace seaway::engine {
 namespace {
@@ -39,10 +39,10 @@ TEST(HydroForcesRao, HemisphereHeaveRaoInTheTankMatchesHulme) {
     const double A = m0 * r.a_nd, B = m0 * w * r.b_nd;
     const double X = std::sqrt(2 * rho * g * g * g * B / (w * w * w));
     const double expect = X / std::abs(std::complex<double>(C - w * w * (m0 + A), w * B));
-    TowingCase c;
+    sim::TowingCase c;
     c.omega_rad_s = w;
     c.steepness = 0.005;
-    const TowingResult res = run_towing_case(vessel, c);
+    const sim::TowingResult res = sim::run_towing_case(vessel, c);
     std::printf("ka %.2f: tank %.4f m/m, Hulme %.4f m/m (%+.2f%%)\n", r.ka, res.amp[0], expect,
                 100.0 * (res.amp[0] / expect - 1.0));
     EXPECT_TRUE(res.converged) << "ka " << r.ka;

@@ -15,7 +15,7 @@
 
 #include "config/hull_json.h"
 #include "engine/hydro_forces.h"
-#include "engine/towing_tank.h"
+#include "sim/towing_tank.h"
 #include "hydro/linear_model.h"
 #include "hydro/strip_theory.h"
 #include "ocean/dispersion.h"
@@ -34,7 +34,7 @@ std::shared_ptr<const hydro::Database> beam_sea_database(const buoyancy::Hull& h
 }
 
 double linear_roll(const buoyancy::Hull& hull, const hydro::Database& db, double w) {
-  const Restraint rs = towing_restraint(hull, w, {}, 0.0, &db);
+  const sim::Restraint rs = sim::towing_restraint(hull, w, {}, 0.0, &db);
   hydro::LinearModelOptions ho;
   ho.panel.extra_stiffness = rs.stiffness;
   ho.panel.extra_damping = rs.damping;
@@ -68,12 +68,12 @@ TEST(HydroForcesRoll, BeamSeaRollNearResonanceCarriesTheViscousDamping) {
   design.database = db;
   double worst = 0.0, peak_gap = 0.0, peak_pot_gap = 0.0;
   for (double f : {0.9, 1.0, 1.1}) {
-    TowingCase c;
+    sim::TowingCase c;
     c.speed_m_s = 0.0;
     c.mu_rad = M_PI / 2;
     c.omega_rad_s = f * w_peak;
     c.steepness = 1.0 / 400.0;
-    const TowingResult r = run_towing_case(design, c);
+    const sim::TowingResult r = sim::run_towing_case(design, c);
     ASSERT_TRUE(r.converged) << "ω/ω_peak " << f;
     const double lin = linear_roll(hull, *db, c.omega_rad_s);
     const double pot = linear_roll(hull, *db_pot, c.omega_rad_s);

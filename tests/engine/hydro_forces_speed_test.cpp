@@ -28,7 +28,7 @@
 
 #include "buoyancy/hull.h"
 #include "engine/hydro_forces.h"
-#include "engine/towing_tank.h"
+#include "sim/towing_tank.h"
 #include "hydro/linear_model.h"
 #include "hydro/strip_theory.h"
 #include "ocean/dispersion.h"
@@ -157,15 +157,15 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       }
       Case& c = cases[i];
       const double U = w.speed(c.fn), k = 2 * M_PI / (c.lol * w.L), om = std::sqrt(kG * k);
-      TowingCase tc;
+      sim::TowingCase tc;
       tc.speed_m_s = U;
       tc.mu_rad = M_PI;
       tc.omega_rad_s = om;
       tc.steepness = 0.01;
-      const TowingResult tr = run_towing_case(design, tc);
+      const sim::TowingResult tr = sim::run_towing_case(design, tc);
       // the linear model with the tank's restraint (its yaw spring holds the radiation's
       // destabilising yaw moment at speed: engine/towing_tank.h)
-      const Restraint rs = towing_restraint(w.hull, tr.omega_e_rad_s, {}, U, db.get());
+      const sim::Restraint rs = sim::towing_restraint(w.hull, tr.omega_e_rad_s, {}, U, db.get());
       hydro::LinearModelOptions ho;
       ho.panel.extra_stiffness = rs.stiffness;
       ho.panel.extra_damping = rs.damping;
@@ -199,11 +199,11 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       ok = ok && std::abs(c.td[d] - c.lin[d]) <= 0.03 * std::max(c.lin[d], 0.1);
     if (ok) continue;
     const double U = w.speed(c.fn), k = 2 * M_PI / (c.lol * w.L), om = std::sqrt(kG * k);
-    TowingCase tc;
+    sim::TowingCase tc;
     tc.speed_m_s = U;
     tc.omega_rad_s = om;
     tc.steepness = 0.0025;
-    const TowingResult tr = run_towing_case(design, tc);
+    const sim::TowingResult tr = sim::run_towing_case(design, tc);
     const double td[2] = {tr.amp[0], tr.amp[1] / k};
     std::printf("Fn %.1f λ/L %.2f at H/λ = 1/400: heave %+.2f%%, pitch %+.2f%%\n", c.fn, c.lol,
                 100 * (td[0] / c.lin[0] - 1), 100 * (td[1] / c.lin[1] - 1));

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "config/scenario_json.h"
-#include "engine/runner.h"
-#include "engine/scenario.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
 
 namespace seaway::engine {
 namespace {
@@ -51,12 +51,12 @@ fs::path scratch(const std::string& name) {
 // km up at km/s with ok: true. Its heave period 2π √(2r/3g) ≈ 0.16 s spans 3 steps: the
 // explicit step amplifies every oscillation. The guard must stop it, with the diagnostic.
 TEST(Plausibility, AThrownSphereStopsTheRunWithTheDiagnostic) {
-  const Scenario s =
+  const sim::Scenario s =
       config::read_scenario(sphere_scenario(0.01, 14.0, 15.0, 0.05, 600.0), "ball.json", ".");
   const fs::path d = scratch("ball");
-  RunOptions o;
+  sim::RunOptions o;
   o.out_dir = d;
-  const RunResult r = run_scenario(s, o);
+  const sim::RunResult r = sim::run_scenario(s, o);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("implausible state at t = "), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("vessel 'ball'"), std::string::npos) << r.error;
@@ -70,21 +70,21 @@ TEST(Plausibility, AThrownSphereStopsTheRunWithTheDiagnostic) {
 
 // The same sea with a sphere of 1 m at a step that resolves it: thrown about, never stopped.
 TEST(Plausibility, ABuoyRidingTheSameSeaIsNeverStopped) {
-  const Scenario s =
+  const sim::Scenario s =
       config::read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 120.0), "buoy.json", ".");
-  RunOptions o;
+  sim::RunOptions o;
   o.out_dir = scratch("buoy");
-  const RunResult r = run_scenario(s, o);
+  const sim::RunResult r = sim::run_scenario(s, o);
   EXPECT_TRUE(r.ok) << r.error;
   EXPECT_NEAR(r.sim_time_s, 120.0, 1e-9);
-  EXPECT_TRUE(time_step_warnings(s).empty());
+  EXPECT_TRUE(sim::time_step_warnings(s).empty());
   fs::remove_all(o.out_dir);
 }
 
 // The bounds exceed what the sea can do: a wave crest (Σa) and the orbital speed bound
 // (Σ a ω, deep water) for a calm sea reduce to the hull's own size.
 TEST(Plausibility, BoundsInCalmWaterAreTheHullsSize) {
-  const Scenario s =
+  const sim::Scenario s =
       config::read_scenario(sphere_scenario(1.0, 14.0, 15.0, 0.01, 1.0), "b.json", ".");
   const ocean::WaveField calm;
   const buoyancy::Hull& h = *s.vessels[0].hull;
@@ -94,7 +94,7 @@ TEST(Plausibility, BoundsInCalmWaterAreTheHullsSize) {
   EXPECT_NEAR(b.max_height_m, 2.0 * L + 1.0, 1e-9);
   // 3 √(g L) + √(2 g h_max)
   EXPECT_NEAR(b.max_speed_m_s, 3.0 * std::sqrt(9.81 * L) + std::sqrt(2 * 9.81 * (2 * L + 1)), 1e-9);
-  const ocean::WaveField& sea = *scenario_wave_field(s);
+  const ocean::WaveField& sea = *sim::scenario_wave_field(s);
   const PlausibilityBounds w = plausibility_bounds(sea, h, 0.0, 9.81);
   EXPECT_GT(w.max_height_m, sea.max_crest_m() + 2.0 * L);
 }
@@ -102,9 +102,9 @@ TEST(Plausibility, BoundsInCalmWaterAreTheHullsSize) {
 // Undamped heave period of the half-submerged sphere without added mass:
 // C33 = ρ g π r², m = ρ (2/3) π r³ → T = 2π √(2r / (3g)) (0.1638 s for r = 1 cm).
 TEST(Plausibility, ATimeStepTooLongForTheHeavePeriodIsNamedWithThePeriod) {
-  const Scenario s =
+  const sim::Scenario s =
       config::read_scenario(sphere_scenario(0.01, 1.0, 8.0, 0.05, 10.0), "ball.json", ".");
-  const auto w = time_step_warnings(s);
+  const auto w = sim::time_step_warnings(s);
   ASSERT_FALSE(w.empty());
   const std::regex re(R"(only ([0-9.]+) steps per heave period ([0-9.]+) s of vessel 'ball')");
   std::smatch m;
@@ -123,8 +123,8 @@ TEST(Plausibility, ATimeStepTooLongForTheHeavePeriodIsNamedWithThePeriod) {
 // Head seas at speed shorten the shortest wave: ω_e = ω + k U.
 TEST(Plausibility, TheShortestEncounteredWaveIsChecked) {
   nlohmann::json j = sphere_scenario(1.0, 2.0, 4.0, 0.04, 10.0);
-  const Scenario still = config::read_scenario(j, "w.json", ".");
-  const ocean::WaveField& f = *scenario_wave_field(still);
+  const sim::Scenario still = config::read_scenario(j, "w.json", ".");
+  const ocean::WaveField& f = *sim::scenario_wave_field(still);
   double w_max = 0, k_max = 0;
   for (const auto& c : f.components())
     if (c.omega_rad_s > w_max) w_max = c.omega_rad_s, k_max = c.k_rad_m;
@@ -133,12 +133,12 @@ TEST(Plausibility, TheShortestEncounteredWaveIsChecked) {
   const double dt = 0.5 * (2 * M_PI / w_max + 2 * M_PI / (w_max + k_max * U)) / 20.0;
   j["world"]["time_step_s"] = dt;
   bool sea_warning = false;
-  for (const auto& l : time_step_warnings(config::read_scenario(j, "w.json", ".")))
+  for (const auto& l : sim::time_step_warnings(config::read_scenario(j, "w.json", ".")))
     sea_warning = sea_warning || l.find("shortest wave") != std::string::npos;
   EXPECT_FALSE(sea_warning);
   j["vessels"][0]["speed_m_s"] = U;
   sea_warning = false;
-  for (const auto& l : time_step_warnings(config::read_scenario(j, "w.json", ".")))
+  for (const auto& l : sim::time_step_warnings(config::read_scenario(j, "w.json", ".")))
     sea_warning = sea_warning || l.find("shortest wave") != std::string::npos;
   EXPECT_TRUE(sea_warning);
 }
@@ -148,8 +148,8 @@ TEST(Plausibility, BundledScenariosNeedNoWarning) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(buoyancy::asset_dir() / "scenarios" / "regress")) {
     if (e.path().extension() != ".json") continue;
-    const Scenario s = config::load_scenario(e.path().string());
-    for (const auto& w : time_step_warnings(s)) ADD_FAILURE() << w;
+    const sim::Scenario s = config::load_scenario(e.path().string());
+    for (const auto& w : sim::time_step_warnings(s)) ADD_FAILURE() << w;
     ++n;
   }
   EXPECT_GE(n, 15);
