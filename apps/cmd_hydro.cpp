@@ -181,7 +181,7 @@ int cmd_hydro(const std::vector<std::string>& args) {
   const bool head = !db.headings_rad.empty() && db.headings_rad.back() >= M_PI - 1e-9;
   for (std::size_t k = 0; k < db.omegas_rad_s.size(); ++k) {
     const double w = db.omegas_rad_s[k];
-    const hydro::Matrix6d Af = ss.added_mass(w), Bf = ss.damping(w);
+    const Matrix6d Af = ss.added_mass(w), Bf = ss.damping(w);
     std::vector<double> rowA{w}, rowB{w};
     for (std::size_t s = 0; s < ns; ++s)
       for (int i = 0; i < 6; ++i) rowA.push_back(db.speeds[s].added_mass[k](i, i));
@@ -202,7 +202,7 @@ int cmd_hydro(const std::vector<std::string>& args) {
       for (int i = 0; i < 6; ++i) csv << "," << (have_r ? sd.damping[k](i, i) : NAN);
       for (int i = 0; i < 6; ++i)
         csv << "," << (have_r && !sd.viscous_damping.empty() ? sd.viscous_damping[k](i, i) : 0.0);
-      hydro::Vector6c X = hydro::Vector6c::Zero();
+      Vector6c X = Vector6c::Zero();
       if (has_x && head && k < db.excitation_omegas_rad_s.size())
         X = hydro::excitation_at(db, hydro::Excitation::kTotal, db.excitation_omegas_rad_s[k], M_PI,
                                  sd.speed_m_s);

@@ -83,10 +83,10 @@ void DriveNet::update(const DriveSim& sim) {
     const std::vector<HullPose> tp = sim.traffic_poses();
     const double dt = t - last_t_;
     for (std::size_t k = 0; k < tp.size() && k < traffic_prev_.size(); ++k) {
-      buoyancy::Pose p;
+      Pose p;
       p.R_WB = tp[k].R_WH;
       p.p_WB = tp[k].p_WH + tp[k].R_WH * sim.traffic()[k].hull->cg_H;
-      buoyancy::Twist tw;  // from the change of pose since the last frame
+      Twist tw;  // from the change of pose since the last frame
       if (last_t_ >= 0.0 && dt > 0.0) {
         tw.v_WB = (p.p_WB - traffic_prev_[k].p_WB) / dt;
         const Eigen::AngleAxisd d(traffic_prev_[k].R_WB.transpose() * p.R_WB);

@@ -44,7 +44,7 @@ class DriveNet {
   double last_t_ = -1.0;
   double wall0_ = 0.0;
   long long own_echoes_ = 0;
-  std::vector<buoyancy::Pose> traffic_prev_;
+  std::vector<Pose> traffic_prev_;
   std::vector<std::pair<std::string, Eigen::Vector3d>> labels_;
   std::string text_;
 };

@@ -222,7 +222,7 @@ void DrivePanels::helm_panel(DriveSim& sim, const TelemetrySample& s, DriveUi& u
     ImGui::Text("%-20s %9s %9s %9s %10s %7s", "element", "X kN", "Y kN", "Z kN", "|M| kN m",
                 "us");
     for (std::size_t k = 0; k < w.element_count(i); ++k) {
-      const buoyancy::BodyWrench& f = w.element_wrench(i, k);
+      const BodyWrench& f = w.element_wrench(i, k);
       ImGui::Text("%-20s %9.1f %9.1f %9.1f %10.1f %7.1f", w.element_name(i, k),
                   1e-3 * f.force_B.x(), 1e-3 * f.force_B.y(), 1e-3 * f.force_B.z(),
                   1e-3 * f.torque_B.norm(), 1e6 * w.element_seconds(i, k));

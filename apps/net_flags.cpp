@@ -129,7 +129,7 @@ struct NetOut::Traffic {
   std::unique_ptr<RaoShip> rao;
   bool has_prev = false;
   double t_prev = 0.0;
-  buoyancy::Pose prev;
+  Pose prev;
 };
 
 NetOut::NetOut() = default;
@@ -266,7 +266,7 @@ NetOut::~NetOut() {
   if (nmea_log_) std::fclose(nmea_log_);
 }
 
-void NetOut::update(int i, double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+void NetOut::update(int i, double t, const Pose& pose, const Twist& twist) {
   if (dis_) dis_->update(i, t, pose, twist);
   if (nmea_ && i == nmea_vessel_) nmea_->update(t, pose, twist);
 }
@@ -284,10 +284,10 @@ void NetOut::step(const engine::World& w) {
     const Eigen::Vector2d dir(std::sin(v.heading_rad), std::cos(v.heading_rad));
     const Eigen::Vector2d xy = Eigen::Vector2d(v.x_m, v.y_m) + v.speed_m_s * t * dir;
     const HullPose hp = tr.rao->pose(xy, v.heading_rad, v.speed_m_s, t);
-    buoyancy::Pose pose;
+    Pose pose;
     pose.R_WB = hp.R_WH;
     pose.p_WB = hp.p_WH + hp.R_WH * v.hull->cg_H;
-    buoyancy::Twist tw;
+    Twist tw;
     if (tr.has_prev && t > tr.t_prev) {
       // v = Δp/Δt; ω from the rotation R_prevᵀ R over the step (body axes), then to world
       const double dt = t - tr.t_prev;

@@ -44,7 +44,7 @@ class NetOut {
   static std::unique_ptr<NetOut> from_args(const ArgParser& a, const sim::Scenario& s);
   ~NetOut();
   /// Vessel i (physics vessels, then traffic) after a step at simulation time t.
-  void update(int i, double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
+  void update(int i, double t, const Pose& pose, const Twist& twist);
   /// After a step of seaway run (sim::RunOptions::on_step): every physics vessel of the
   /// world, then the traffic on its straight course with its closed-form RAO heave and pitch
   /// (twist from the change of pose over the step). With --real-time, waits until the wall

@@ -93,7 +93,7 @@ RestPose rest_pose(const buoyancy::Hull& hull, double rho, double g) {
   sim::VesselSpec v;
   v.hull = std::shared_ptr<const buoyancy::Hull>(&hull, [](const buoyancy::Hull*) {});
   v.heading_rad = 0.5 * M_PI;  // east: Rz = identity
-  const buoyancy::Pose p = sim::initial_pose(v, rho, g);
+  const Pose p = sim::initial_pose(v, rho, g);
   RestPose r;
   r.R_att = p.R_WB;
   r.z_G_m = p.p_WB.z();

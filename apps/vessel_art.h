@@ -150,7 +150,7 @@ class RaoShip {
   const ocean::WaveField* field_ = nullptr;
   mutable std::mutex cache_mu_;
   mutable double cache_U_ = -1.0, cache_heading_ = 0.0;
-  mutable std::vector<buoyancy::Vector6c> cache_;
+  mutable std::vector<Vector6c> cache_;
 };
 
 /// The ghost of a physics vessel, bound to field: the hull's linear model (heave, roll, pitch),

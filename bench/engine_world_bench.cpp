@@ -40,9 +40,9 @@ const buoyancy::Hull& ship() { return bench::ship120(); }
 void EngineWorld_baseline_panel_forces(benchmark::State& st) {
   buoyancy::PanelModel m(ship());
   buoyancy::PanelState s(m);
-  buoyancy::Pose pose;
+  Pose pose;
   pose.p_WB = Eigen::Vector3d(0, 0, ship().cg_H.z() - 6.0);
-  buoyancy::Twist tw;
+  Twist tw;
   tw.v_WB = Eigen::Vector3d(7.0, 0, 0);
   double t = 0;
   for (auto _ : st) {
@@ -70,8 +70,8 @@ void EngineWorld_ships(benchmark::State& st) {
     v.x_m = 400.0 * (i % 5);
     v.y_m = 300.0 * (i / 5);
     v.heading_rad = 0.5;
-    const buoyancy::Pose p = sim::initial_pose(v, 1025, 9.81);
-    buoyancy::Twist tw;
+    const Pose p = sim::initial_pose(v, 1025, 9.81);
+    Twist tw;
     tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
     const int k = w.add_vessel(ship_vessel(), "s" + std::to_string(i), p, tw);
     engine::Controls c;
@@ -93,7 +93,7 @@ void EngineDatabase_hemisphere(benchmark::State& st) {
     return std::make_shared<const hydro::Database>(std::move(*d));
   }();
   engine::World w(sea32());
-  buoyancy::Pose p;
+  Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
   w.add_vessel(hull, engine::ActuatorSpecs{}, st.range(0) ? db : nullptr, "hemi", p);
   w.step(200);

@@ -39,8 +39,8 @@ void Ship120Database(benchmark::State& st) {
   sim::VesselSpec v;
   v.hull = std::shared_ptr<const buoyancy::Hull>(&ship(), [](const buoyancy::Hull*) {});
   v.heading_rad = 0.5;
-  const buoyancy::Pose p = sim::initial_pose(v, 1025, 9.81);
-  buoyancy::Twist tw;
+  const Pose p = sim::initial_pose(v, 1025, 9.81);
+  Twist tw;
   tw.v_WB = p.R_WB * Eigen::Vector3d(7.0, 0, 0);
   const int k = w.add_vessel(bench::ship120(), bench::ship120_vessel().actuators,
                              with ? database() : nullptr, "ship120", p, tw);

@@ -23,11 +23,9 @@
 
 #include "buoyancy/hull.h"
 #include "buoyancy/hydrostatics.h"
+#include "core/frames.h"
 
 namespace seaway::buoyancy {
-
-using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct LinearModelOptions {
   double density_kg_m3 = 0.0;  ///< 0: the hull's design water

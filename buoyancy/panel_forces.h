@@ -32,6 +32,7 @@
 
 #include "buoyancy/clipping.h"
 #include "buoyancy/hull.h"
+#include "core/frames.h"
 #include "ocean/wave_field.h"
 
 namespace seaway::buoyancy {
@@ -59,45 +60,6 @@ struct UninitialisedAllocator : std::allocator<T> {
 };
 /// Rows of doubles (structure of arrays), uninitialised on resize.
 using RowBuffer = std::vector<double, UninitialisedAllocator<double>>;
-
-/// Position and orientation of the body frame B (origin at G) in the world.
-struct Pose {
-  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();      ///< position of G [m]
-  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< rotation body -> world
-};
-
-/// Velocity of the body in world axes.
-struct Twist {
-  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  ///< velocity of G [m/s]
-  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  ///< angular velocity [rad/s]
-};
-
-/// Force and moment about G, world axes.
-struct Wrench {
-  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();   ///< [N]
-  Eigen::Vector3d torque_W = Eigen::Vector3d::Zero();  ///< [N m]
-  Wrench& operator+=(const Wrench& o) {
-    force_W += o.force_W;
-    torque_W += o.torque_W;
-    return *this;
-  }
-};
-
-/// Force and moment about G, body axes.
-struct BodyWrench {
-  Eigen::Vector3d force_B = Eigen::Vector3d::Zero();   ///< [N]
-  Eigen::Vector3d torque_B = Eigen::Vector3d::Zero();  ///< [N m]
-  BodyWrench& operator+=(const BodyWrench& o) {
-    force_B += o.force_B;
-    torque_B += o.torque_B;
-    return *this;
-  }
-};
-
-/// The world-axes wrench of a body-axes one at orientation R_WB.
-inline Wrench to_world(const Eigen::Matrix3d& R_WB, const BodyWrench& b) {
-  return {R_WB * b.force_B, R_WB * b.torque_B};
-}
 
 enum class PressureModel {
   kIncident,          ///< hydrostatic + Froude–Krylov, Wheeler-stretched (default)

@@ -1,2 +1,3 @@
-# core: errors, checks, atomic file output, the thread pool. No third-party dependency.
-seaway_module(core DEPS Threads::Threads)
+# core: the shared vocabulary (frames.h: Pose, Twist, Wrench, Matrix6d), errors, checks, atomic
+# file output, the thread pool. Eigen only.
+seaway_module(core DEPS Threads::Threads Eigen3::Eigen)

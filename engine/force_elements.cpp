@@ -41,7 +41,7 @@ void RudderElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& 
 
 void ExternalElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
   if (!in.external || !*in.external) return;
-  const buoyancy::Wrench w = (*in.external)(in.t, in.pose, in.twist);
+  const Wrench w = (*in.external)(in.t, in.pose, in.twist);
   const Eigen::Matrix3d Rt = in.pose.R_WB.transpose();
   acc += BodyWrench{Rt * w.force_W, Rt * w.torque_W};
 }

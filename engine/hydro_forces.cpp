@@ -14,7 +14,6 @@
 namespace seaway::engine {
 namespace {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 hydro::InterpolationOptions hold_speed() {
   hydro::InterpolationOptions o;
@@ -85,11 +84,11 @@ static std::shared_ptr<const FittedRadiation> fit_radiation(const hydro::Databas
       // turn are those the manoeuvring residual (hydro::manoeuvring_residual) assumes. The
       // element's steady wrench is −S ν' with S = B(∞, U) + K̂⁰(0) − U K̂_P'(0) + U A(∞) e₂e₆ᵀ
       // (the last from the preconditioner's −A(∞)(ω × v)); solved for K̂_P'(0) on the block.
-      const hydro::Matrix6d target = hydro::steady_horizontal_damping(db, u, U);
-      const hydro::Matrix6d b_inf = hydro::damping_inf_at(db, u, hold_speed());
-      const hydro::Matrix6d a_inf = hydro::added_mass_inf_at(db, u, hold_speed());
-      const hydro::Matrix6d g0 = f->ss.damping(0.0) - f->ss.damping_inf;
-      hydro::Matrix6d slope = hydro::Matrix6d::Constant(NAN);
+      const Matrix6d target = hydro::steady_horizontal_damping(db, u, U);
+      const Matrix6d b_inf = hydro::damping_inf_at(db, u, hold_speed());
+      const Matrix6d a_inf = hydro::added_mass_inf_at(db, u, hold_speed());
+      const Matrix6d g0 = f->ss.damping(0.0) - f->ss.damping_inf;
+      Matrix6d slope = Matrix6d::Constant(NAN);
       for (int i : {0, 1, 5})
         for (int j : {0, 1, 5}) {
           const double pre = j == 5 ? U * a_inf(i, 1) : 0.0;

@@ -120,8 +120,8 @@ VesselData::VesselData(const VesselDef& m)
 Data::Data() : bullet_(std::make_unique<Bullet>()) {}
 Data::~Data() = default;
 
-void Data::add_vessel(const Model& m, std::size_t i, const buoyancy::Pose& pose,
-                      const buoyancy::Twist& twist) {
+void Data::add_vessel(const Model& m, std::size_t i, const Pose& pose,
+                      const Twist& twist) {
   SEAWAY_CHECK(i == vessels_.size() && i < m.vessels.size(), "vessels bound in model order");
   const VesselDef& vm = *m.vessels[i];
   auto v = std::make_unique<VesselData>(vm);
@@ -172,23 +172,23 @@ void Data::bind_wave_field(const Model& m) {
   }
 }
 
-buoyancy::Pose Data::pose(std::size_t i) const {
+Pose Data::pose(std::size_t i) const {
   const btTransform& tr = bullet_->bodies[i].body->getCenterOfMassTransform();
-  buoyancy::Pose p;
+  Pose p;
   p.p_WB = eig(tr.getOrigin());
   p.R_WB = eig(tr.getBasis());
   return p;
 }
 
-buoyancy::Twist Data::twist(std::size_t i) const {
+Twist Data::twist(std::size_t i) const {
   const btRigidBody& b = *bullet_->bodies[i].body;
-  buoyancy::Twist t;
+  Twist t;
   t.v_WB = eig(b.getLinearVelocity());
   t.w_WB = eig(b.getAngularVelocity());
   return t;
 }
 
-void Data::set_pose(std::size_t i, const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+void Data::set_pose(std::size_t i, const Pose& pose, const Twist& twist) {
   VesselData& vs = *vessels_.at(i);
   vs.v0 = twist.v_WB;
   if (twist.v_WB.norm() > vs.reference_speed_m_s) {  // the speed bound's 2 U₀ term grows

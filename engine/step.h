@@ -46,8 +46,8 @@ namespace seaway::engine {
 /// What the recorder and the apps read of a vessel after a step (its forces: each element's
 /// wrench, World::element_wrench).
 struct VesselState {
-  buoyancy::Pose pose;    ///< G in the world
-  buoyancy::Twist twist;  ///< world axes
+  Pose pose;    ///< G in the world
+  Twist twist;  ///< world axes
   Controls controls;
   double eta_at_cg_m = 0.0;           ///< wave elevation under G [m]
   double wetted_area_m2 = 0.0;        ///< of the submerged pieces (last substep)
@@ -147,14 +147,14 @@ class Data {
 
   /// Binds the data to vessel i of the model (i == vessel_count()): allocates its state, its
   /// elements' states and its Bullet body at pose, moving with twist.
-  void add_vessel(const Model& m, std::size_t i, const buoyancy::Pose& pose,
-                  const buoyancy::Twist& twist);
+  void add_vessel(const Model& m, std::size_t i, const Pose& pose,
+                  const Twist& twist);
   /// The model's wave field changed: rebinds every vessel's panel state and element states.
   void bind_wave_field(const Model& m);
   /// Current pose and twist of vessel i (from the rigid body).
-  buoyancy::Pose pose(std::size_t i) const;
-  buoyancy::Twist twist(std::size_t i) const;
-  void set_pose(std::size_t i, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
+  Pose pose(std::size_t i) const;
+  Twist twist(std::size_t i) const;
+  void set_pose(std::size_t i, const Pose& pose, const Twist& twist);
   ContactStats contact_stats(const Model& m, std::size_t i) const;
 
  private:

@@ -22,18 +22,18 @@ World::World(std::shared_ptr<const ocean::WaveField> field, const WorldOptions& 
 World::~World() = default;
 
 int World::add_vessel(const VesselDesign& vessel, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+                      const Pose& pose, const Twist& twist) {
   return add_vessel(vessel.hull, vessel.actuators, vessel.database, name, pose, twist);
 }
 
 int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+                      const Pose& pose, const Twist& twist) {
   return add_vessel(hull, ActuatorSpecs{}, nullptr, name, pose, twist);
 }
 
 int World::add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
                       std::shared_ptr<const hydro::Database> database, const std::string& name,
-                      const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+                      const Pose& pose, const Twist& twist) {
   Model& m = impl_->model;
   const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
   m.vessels.push_back(std::make_shared<const VesselDef>(
@@ -99,7 +99,7 @@ std::size_t World::element_count(int i) const {
 const char* World::element_name(int i, std::size_t k) const {
   return impl_->model.vessels.at(std::size_t(i))->elements.at(k)->name();
 }
-const buoyancy::BodyWrench& World::element_wrench(int i, std::size_t k) const {
+const BodyWrench& World::element_wrench(int i, std::size_t k) const {
   return impl_->data.vessel(std::size_t(i)).element_wrench.at(k);
 }
 double World::element_seconds(int i, std::size_t k) const {
@@ -114,7 +114,7 @@ ContactStats World::contact_stats(int i) const {
   return impl_->data.contact_stats(impl_->model, std::size_t(i));
 }
 
-void World::set_pose(int i, const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+void World::set_pose(int i, const Pose& pose, const Twist& twist) {
   SEAWAY_CHECK(i >= 0 && std::size_t(i) < vessel_count(), "no such vessel");
   impl_->data.set_pose(std::size_t(i), pose, twist);
 }

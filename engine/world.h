@@ -55,17 +55,17 @@ class World {
   /// outlive the world (the actuator specs are copied, the database shared). With a database:
   /// radiation and diffraction force elements (engine/hydro_forces.h) at the forward speed of
   /// twist along the body x; without (nullptr), the hull's constant estimates.
-  int add_vessel(const VesselDesign& vessel, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {});
+  int add_vessel(const VesselDesign& vessel, const std::string& name, const Pose& pose,
+                 const Twist& twist = {});
   /// The same with the parts of a design apart (a scenario's vessel: sim::VesselSpec).
   /// The database is not defaulted: a caller says which one (nullptr: constant estimates).
   int add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators,
                  std::shared_ptr<const hydro::Database> database, const std::string& name,
-                 const buoyancy::Pose& pose, const buoyancy::Twist& twist = {});
+                 const Pose& pose, const Twist& twist = {});
   /// A bare hull: no propeller or rudder and no database (a barge, a buoy, a towed model with
   /// the hull file's constant estimates).
-  int add_vessel(const buoyancy::Hull& hull, const std::string& name, const buoyancy::Pose& pose,
-                 const buoyancy::Twist& twist = {});
+  int add_vessel(const buoyancy::Hull& hull, const std::string& name, const Pose& pose,
+                 const Twist& twist = {});
   std::size_t vessel_count() const;
   const std::string& vessel_name(int i) const;
   const buoyancy::Hull& hull(int i) const;
@@ -92,7 +92,7 @@ class World {
   /// The recorder, drive's forces panel and the profile read every element through these.
   std::size_t element_count(int i) const;
   const char* element_name(int i, std::size_t k) const;
-  const buoyancy::BodyWrench& element_wrench(int i, std::size_t k) const;
+  const BodyWrench& element_wrench(int i, std::size_t k) const;
   double element_seconds(int i, std::size_t k) const;
   /// Stage times of the last step (engine/step.h).
   const StepProfile& profile() const;
@@ -102,7 +102,7 @@ class World {
   /// Contacts of vessel i (see ContactStats).
   ContactStats contact_stats(int i) const;
   /// Teleports a vessel (reset; also resets its ContactStats).
-  void set_pose(int i, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
+  void set_pose(int i, const Pose& pose, const Twist& twist);
 
  private:
   struct Impl;

@@ -29,10 +29,9 @@
 #include <string>
 #include <vector>
 
-namespace seaway::hydro {
+#include "core/frames.h"
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
+namespace seaway::hydro {
 
 /// Where the coefficients came from; every output that uses a database names it.
 enum class Method {

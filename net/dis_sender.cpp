@@ -31,7 +31,7 @@ SenderCounts DisSender::total() const {
   return s;
 }
 
-Kinematics DisSender::truth(const buoyancy::Pose& pose, const buoyancy::Twist& tw,
+Kinematics DisSender::truth(const Pose& pose, const Twist& tw,
                             const Eigen::Vector3d& a_W) const {
   Kinematics k;
   k.p_E = frame_.to_ecef(pose.p_WB);
@@ -43,7 +43,7 @@ Kinematics DisSender::truth(const buoyancy::Pose& pose, const buoyancy::Twist& t
   return k;
 }
 
-bool DisSender::update(int i, double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+bool DisSender::update(int i, double t, const Pose& pose, const Twist& twist) {
   Entity& e = entities_[i];
   // acceleration: Δv over the last ≥ accel_window_s
   e.v_history.emplace_back(t, twist.v_WB);

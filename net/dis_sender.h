@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "buoyancy/panel_forces.h"
+#include "core/frames.h"
 #include "net/dead_reckoning.h"
 #include "net/dis_pdu.h"
 #include "net/geodesy.h"
@@ -49,8 +49,8 @@ struct SenderCounts {
 struct SentRecord {
   int entity = 0;
   double t = 0.0;
-  buoyancy::Pose pose;
-  buoyancy::Twist twist;
+  Pose pose;
+  Twist twist;
   EntityStatePdu pdu;
 };
 
@@ -61,7 +61,7 @@ class DisSender {
   int add_entity(const EntityConfig& c);
   /// After a step: t simulation time [s], the vessel's G pose and twist (world frame).
   /// Returns true when a PDU was sent.
-  bool update(int entity, double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
+  bool update(int entity, double t, const Pose& pose, const Twist& twist);
   const SenderCounts& counts(int entity) const { return entities_[entity].counts; }
   SenderCounts total() const;
   std::size_t entity_count() const { return entities_.size(); }
@@ -70,7 +70,7 @@ class DisSender {
   std::function<void(const SentRecord&)> on_sent;
 
   /// The kinematics of a body in DIS's frames (ECEF; entity axes).
-  Kinematics truth(const buoyancy::Pose& pose, const buoyancy::Twist& twist,
+  Kinematics truth(const Pose& pose, const Twist& twist,
                    const Eigen::Vector3d& a_W) const;
 
  private:

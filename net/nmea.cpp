@@ -169,7 +169,7 @@ std::string NmeaSender::rot(double r) const {
   return nmea_sentence(opts_.heading_talker + "ROT," + fmt("%.1f", r) + ",A");
 }
 
-void NmeaSender::update(double t, const buoyancy::Pose& pose, const buoyancy::Twist& tw) {
+void NmeaSender::update(double t, const Pose& pose, const Twist& tw) {
   const double utc = opts_.start_utc_s + t;
   const bool noisy = opts_.noise.enabled;
   const NmeaNoise& nz = opts_.noise;

@@ -18,7 +18,7 @@
 #include <functional>
 #include <string>
 
-#include "buoyancy/panel_forces.h"
+#include "core/frames.h"
 #include "core/rng.h"
 #include "net/geodesy.h"
 
@@ -59,7 +59,7 @@ class NmeaSender {
   using Output = std::function<void(const std::string&)>;
   NmeaSender(const LocalFrame& frame, const NmeaOptions& opts, Output out);
   /// After a step: emits each sentence type that is due (period 1/rate from t = 0).
-  void update(double t, const buoyancy::Pose& pose, const buoyancy::Twist& twist);
+  void update(double t, const Pose& pose, const Twist& twist);
   long long count(Sentence s) const { return counts_[static_cast<int>(s)]; }
   long long total() const;
 

@@ -10,7 +10,7 @@ CalmWaterEnergy::CalmWaterEnergy(const buoyancy::Hull& hull, double rho, double 
   w_.resize(mesh_B_.vertices.size());
 }
 
-double CalmWaterEnergy::potential_J(const buoyancy::Pose& pose) {
+double CalmWaterEnergy::potential_J(const Pose& pose) {
   for (std::size_t i = 0; i < w_.size(); ++i) w_[i] = pose.p_WB + pose.R_WB * mesh_B_.vertices[i];
   double zm = 0.0, vol = 0.0;
   std::array<buoyancy::ClipTriangle, 2> out;
@@ -37,7 +37,7 @@ double CalmWaterEnergy::potential_J(const buoyancy::Pose& pose) {
   return hull_->mass_kg * g_ * pose.p_WB.z() - rho_ * g_ * zm;
 }
 
-double CalmWaterEnergy::kinetic_J(const buoyancy::Pose& pose, const buoyancy::Twist& twist) const {
+double CalmWaterEnergy::kinetic_J(const Pose& pose, const Twist& twist) const {
   Eigen::Matrix<double, 6, 1> nu;
   nu << pose.R_WB.transpose() * twist.v_WB, pose.R_WB.transpose() * twist.w_WB;
   return 0.5 * nu.dot(inertia_ * nu);

@@ -26,10 +26,10 @@ class CalmWaterEnergy {
   /// hull must outlive the object; rho [kg/m³], g [m/s²].
   CalmWaterEnergy(const buoyancy::Hull& hull, double rho_kg_m3, double g_m_s2);
   /// m g z_G − ρ g ∫_{V_sub} z dV [J].
-  double potential_J(const buoyancy::Pose& pose);
+  double potential_J(const Pose& pose);
   /// ½ νᵀ (M_RB + A) ν [J]; twist in world axes.
-  double kinetic_J(const buoyancy::Pose& pose, const buoyancy::Twist& twist) const;
-  double total_J(const buoyancy::Pose& pose, const buoyancy::Twist& twist) {
+  double kinetic_J(const Pose& pose, const Twist& twist) const;
+  double total_J(const Pose& pose, const Twist& twist) {
     return kinetic_J(pose, twist) + potential_J(pose);
   }
   /// ∫_{V_sub} z dV [m⁴] and ∇ [m³] of the last potential_J call (tests).

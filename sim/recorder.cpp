@@ -82,7 +82,7 @@ void append_recording_values(const engine::World& world, int i, std::vector<doub
   v.push_back(s.eta_at_cg_m);
   // every force element's last wrench, about G in body axes, in the order they are summed
   for (std::size_t k = 0; k < world.element_count(i); ++k) {
-    const buoyancy::BodyWrench& w = world.element_wrench(i, k);
+    const BodyWrench& w = world.element_wrench(i, k);
     for (int j = 0; j < 3; ++j) v.push_back(w.force_B[j]);
     for (int j = 0; j < 3; ++j) v.push_back(w.torque_B[j]);
   }

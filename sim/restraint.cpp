@@ -29,7 +29,7 @@ Restraint soft_restraint(const buoyancy::Hull& hull, double period_s, double dam
 engine::ExternalWrench restraint_wrench(const Restraint& rs, const Carriage& c) {
   const Eigen::Matrix3d Rz =
       Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return [rs, c, Rz](double t, const buoyancy::Pose& p, const buoyancy::Twist& tw) {
+  return [rs, c, Rz](double t, const Pose& p, const Twist& tw) {
     // carriage at p0 + U t x̂_c; springs and dampers on surge, sway, yaw in its axes
     const Eigen::Vector3d d =
         Rz.transpose() * (p.p_WB - c.p0_W) - Eigen::Vector3d(c.speed_m_s * t, 0, 0);
@@ -39,20 +39,20 @@ engine::ExternalWrench restraint_wrench(const Restraint& rs, const Carriage& c) 
     Eigen::Vector3d f_c = Eigen::Vector3d::Zero();
     f_c.x() = c.tow_force_N - rs.stiffness(0) * d.x() - rs.damping(0) * (v.x() - c.speed_m_s);
     f_c.y() = -rs.stiffness(1) * d.y() - rs.damping(1) * v.y();
-    buoyancy::Wrench f;
+    Wrench f;
     f.force_W = Rz * f_c;
     f.torque_W.z() = -rs.stiffness(5) * yaw - rs.damping(5) * tw.w_WB.z();
     return f;
   };
 }
 
-double calm_water_tow_force(const buoyancy::Hull& hull, const buoyancy::Pose& pose,
+double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose,
                             double speed_m_s, const ocean::WaveFieldOptions& fo) {
   if (speed_m_s == 0.0) return 0.0;
   const buoyancy::PanelModel pm(hull);
   buoyancy::PanelState ps(pm);
   const ocean::WaveField calm({}, fo);
-  buoyancy::Twist tw;
+  Twist tw;
   const Eigen::Vector3d x_W = pose.R_WB.col(0);
   tw.v_WB = speed_m_s * x_W;
   return -buoyancy::evaluate_panels(pm, ps, calm, 0.0, pose, tw).total.force_W.dot(x_W);

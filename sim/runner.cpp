@@ -84,7 +84,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   std::vector<Drive> drives(s.vessels.size());
   for (std::size_t i = 0; i < s.vessels.size(); ++i) {
     const VesselSpec& v = s.vessels[i];
-    const buoyancy::Pose& p = sw.start_pose(static_cast<int>(i));
+    const Pose& p = sw.start_pose(static_cast<int>(i));
     Drive& d = drives[i];
     d.track.reserve(static_cast<std::size_t>(n_steps + 1));
     d.t.reserve(static_cast<std::size_t>(n_steps));
@@ -99,7 +99,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
       eq.heave_m = eq.heel_rad = eq.trim_rad = 0.0;
       eq.unloaded_hull.reset();
       try {
-        const buoyancy::Pose pe = initial_pose(eq, rho, g);
+        const Pose pe = initial_pose(eq, rho, g);
         d.energy.emplace(*v.hull, rho, g);
         d.e_ref = d.energy->potential_J(pe);
       } catch (const std::exception&) {

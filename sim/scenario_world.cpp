@@ -27,7 +27,7 @@ std::shared_ptr<const ocean::WaveField> scenario_wave_field(const Scenario& s) {
   }
 }
 
-buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g) {
+Pose initial_pose(const VesselSpec& v, double rho, double g) {
   const buoyancy::Hull& h = v.unloaded_hull ? *v.unloaded_hull : *v.hull;
   buoyancy::EquilibriumOptions eo;
   eo.free_heel = v.heel_rad == 0.0;
@@ -40,7 +40,7 @@ buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g) {
   const Eigen::Isometry3d T = buoyancy::attitude_pose(eq.hydrostatics.attitude);
   // compass heading ψ (clockwise from north) → yaw about z up from east: π/2 − ψ
   const Eigen::Matrix3d Rz = ocean::heading_rotation(v.heading_rad);
-  buoyancy::Pose p;
+  Pose p;
   p.R_WB = Rz * T.linear();
   const Eigen::Vector3d g_W = T * h.cg_H;  // G with the hull heading east at the origin
   p.p_WB = Rz * Eigen::Vector3d(0, 0, g_W.z() + v.heave_m) + Eigen::Vector3d(v.x_m, v.y_m, 0.0);

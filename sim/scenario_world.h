@@ -29,7 +29,7 @@ std::shared_ptr<const ocean::WaveField> scenario_wave_field(const Scenario& s);
 /// when the scenario gives them), at the given position and compass heading. A vessel with an
 /// extra mass starts where its unloaded hull floats (the load comes aboard at t = 0); the pose
 /// is that of the loaded hull's G.
-buoyancy::Pose initial_pose(const VesselSpec& v, double rho, double g);
+Pose initial_pose(const VesselSpec& v, double rho, double g);
 
 /// Fewer substeps than this per period count as not resolving it.
 inline constexpr double kMinSubstepsPerPeriod = 20.0;
@@ -74,13 +74,13 @@ class ScenarioWorld {
   const ocean::WaveField& field() const { return *field_; }
   const std::shared_ptr<const ocean::WaveField>& field_ptr() const { return field_; }
   /// The pose and twist vessel i started from.
-  const buoyancy::Pose& start_pose(int i) const { return starts_.at(std::size_t(i)).pose; }
-  const buoyancy::Twist& start_twist(int i) const { return starts_.at(std::size_t(i)).twist; }
+  const Pose& start_pose(int i) const { return starts_.at(std::size_t(i)).pose; }
+  const Twist& start_twist(int i) const { return starts_.at(std::size_t(i)).twist; }
 
  private:
   struct Start {
-    buoyancy::Pose pose;
-    buoyancy::Twist twist;
+    Pose pose;
+    Twist twist;
   };
   std::shared_ptr<const ocean::WaveField> field_;
   // declared before world_: the world goes first, then the hulls its model points to

@@ -150,7 +150,7 @@ hydro::Database read_bemio(const std::filesystem::path& path, int body) {
   const Array3 B = array3(h, b + "radiation_damping/all", 6, c0 + 6, nw);
   hydro::SpeedData sd;
   for (std::size_t k = 0; k < nw; ++k) {
-    hydro::Matrix6d a, bb;
+    Matrix6d a, bb;
     for (std::size_t i = 0; i < 6; ++i)
       for (std::size_t j = 0; j < 6; ++j) {
         a(i, j) = rho * A.at(i, c0 + j, k);          // stored A/ρ
@@ -188,14 +188,14 @@ hydro::Database read_bemio(const std::filesystem::path& path, int body) {
     auto read_x = [&](const std::string& p) {
       const Array3 re = array3(h, p + "/re", 6, be.size(), nw);
       const Array3 im = array3(h, p + "/im", 6, be.size(), nw);
-      std::vector<std::vector<hydro::Vector6c>> t(be.size(), std::vector<hydro::Vector6c>(nw));
+      std::vector<std::vector<Vector6c>> t(be.size(), std::vector<Vector6c>(nw));
       for (std::size_t q = 0; q < be.size(); ++q)
         for (std::size_t k = 0; k < nw; ++k)
           for (std::size_t i = 0; i < 6; ++i)
             t[q][k][i] = rho * g * std::complex<double>(re.at(i, pb[q], k), im.at(i, pb[q], k));
       return t;
     };
-    std::vector<std::vector<hydro::Vector6c>> tot;
+    std::vector<std::vector<Vector6c>> tot;
     if (has_ex) tot = read_x(b + "excitation");
     if (has_fk) sd.froude_krylov = read_x(b + "excitation/froude-krylov");
     if (has_sc) sd.scattered = read_x(b + "excitation/scattering");

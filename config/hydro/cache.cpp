@@ -45,23 +45,23 @@ struct Fnv {
   }
 };
 
-nlohmann::json mat(const hydro::Matrix6d& m) {
+nlohmann::json mat(const Matrix6d& m) {
   nlohmann::json a = nlohmann::json::array();
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) a.push_back(m(r, c));
   return a;
 }
-nlohmann::json mats(const std::vector<hydro::Matrix6d>& v) {
+nlohmann::json mats(const std::vector<Matrix6d>& v) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& m : v) a.push_back(mat(m));
   return a;
 }
-nlohmann::json vecc(const hydro::Vector6c& x) {
+nlohmann::json vecc(const Vector6c& x) {
   nlohmann::json a = nlohmann::json::array();
   for (int i = 0; i < 6; ++i) a.push_back({x[i].real(), x[i].imag()});
   return a;
 }
-nlohmann::json table(const std::vector<std::vector<hydro::Vector6c>>& t) {
+nlohmann::json table(const std::vector<std::vector<Vector6c>>& t) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& row : t) {
     nlohmann::json r = nlohmann::json::array();
@@ -71,31 +71,31 @@ nlohmann::json table(const std::vector<std::vector<hydro::Vector6c>>& t) {
   return a;
 }
 
-hydro::Matrix6d get_mat(const nlohmann::json& j) {
+Matrix6d get_mat(const nlohmann::json& j) {
   if (!j.is_array() || j.size() != 36) throw std::runtime_error("expected 36 numbers");
-  hydro::Matrix6d m;
+  Matrix6d m;
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) m(r, c) = j.at(6 * r + c).get<double>();
   return m;
 }
-std::vector<hydro::Matrix6d> get_mats(const nlohmann::json& j) {
-  std::vector<hydro::Matrix6d> v;
+std::vector<Matrix6d> get_mats(const nlohmann::json& j) {
+  std::vector<Matrix6d> v;
   for (const auto& m : j) v.push_back(get_mat(m));
   return v;
 }
-hydro::Vector6c get_vecc(const nlohmann::json& j) {
+Vector6c get_vecc(const nlohmann::json& j) {
   if (!j.is_array() || j.size() != 6) throw std::runtime_error("expected 6 complex numbers");
-  hydro::Vector6c x;
+  Vector6c x;
   for (int i = 0; i < 6; ++i) {
     if (!j[i].is_array() || j[i].size() != 2) throw std::runtime_error("expected [re, im]");
     x[i] = {j[i][0].get<double>(), j[i][1].get<double>()};
   }
   return x;
 }
-std::vector<std::vector<hydro::Vector6c>> get_table(const nlohmann::json& j) {
-  std::vector<std::vector<hydro::Vector6c>> t;
+std::vector<std::vector<Vector6c>> get_table(const nlohmann::json& j) {
+  std::vector<std::vector<Vector6c>> t;
   for (const auto& row : j) {
-    std::vector<hydro::Vector6c> r;
+    std::vector<Vector6c> r;
     for (const auto& x : row) r.push_back(get_vecc(x));
     t.push_back(std::move(r));
   }

@@ -156,8 +156,8 @@ hydro::Database read_capytaine(const std::filesystem::path& path) {
   std::sort(pw.begin(), pw.end(), [&](std::size_t a, std::size_t b) { return om[a] < om[b]; });
   for (std::size_t k : pw) db.omegas_rad_s.push_back(om[k]);
   hydro::SpeedData sd;
-  sd.added_mass.assign(om.size(), hydro::Matrix6d::Zero());
-  sd.damping.assign(om.size(), hydro::Matrix6d::Zero());
+  sd.added_mass.assign(om.size(), Matrix6d::Zero());
+  sd.damping.assign(om.size(), Matrix6d::Zero());
   for (const char* name : {"added_mass", "radiation_damping"}) {
     const int v = nc.var(name);
     const auto d = nc.dims(v, name);
@@ -221,8 +221,8 @@ hydro::Database read_capytaine(const std::filesystem::path& path) {
         nc.fail(name, "wave_direction dimension differs");
       const auto io = dof_order(nc, "influenced_dof", d[ix.pos.at("influenced_dof")].second);
       const std::vector<double> x = nc.values(v, name, total);
-      std::vector<std::vector<hydro::Vector6c>> t(
-          be.size(), std::vector<hydro::Vector6c>(om.size(), hydro::Vector6c::Zero()));
+      std::vector<std::vector<Vector6c>> t(
+          be.size(), std::vector<Vector6c>(om.size(), Vector6c::Zero()));
       for (std::size_t h = 0; h < be.size(); ++h)
         for (std::size_t k = 0; k < om.size(); ++k)
           for (std::size_t c = 0; c < 6; ++c) {

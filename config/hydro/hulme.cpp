@@ -90,7 +90,7 @@ std::vector<HulmeRow> read_hulme_table(const std::filesystem::path& csv) {
   return rows;
 }
 
-hydro::Vector6c hemisphere_froude_krylov(double a, double k, double beta, double rho, double g) {
+Vector6c hemisphere_froude_krylov(double a, double k, double beta, double rho, double g) {
   // points a(sinθ cosφ, sinθ sinφ, −cosθ), outward normal the same direction, dS = a² sinθ;
   // F = −∫ p n dS, ∫e^{−ix cos(φ−β)} dφ = 2π J₀(x), ∫e^{−ix cos(φ−β)} cos φ dφ = −2πi J₁(x) cos β
   const double ka = k * a;
@@ -102,7 +102,7 @@ hydro::Vector6c hemisphere_froude_krylov(double a, double k, double beta, double
     const double s = std::sin(th);
     return std::exp(-ka * std::cos(th)) * std::cyl_bessel_j(1.0, ka * s) * s * s;
   });
-  hydro::Vector6c f = hydro::Vector6c::Zero();
+  Vector6c f = Vector6c::Zero();
   const double c = 2 * M_PI * rho * g * a * a;
   f[0] = std::complex<double>(0, c * i1 * std::cos(beta));
   f[1] = std::complex<double>(0, c * i1 * std::sin(beta));
@@ -145,7 +145,7 @@ hydro::Database hulme_hemisphere(const std::filesystem::path& heave_csv,
     const double w = w0 + (w1 - w0) * k / (o.frequencies - 1);
     const double ka = w * w * a / g;
     db.omegas_rad_s.push_back(w);
-    hydro::Matrix6d A = hydro::Matrix6d::Zero(), B = hydro::Matrix6d::Zero();
+    Matrix6d A = Matrix6d::Zero(), B = Matrix6d::Zero();
     A(0, 0) = A(1, 1) = m0 * pchip(sx, sa, ka);
     B(0, 0) = B(1, 1) = m0 * w * pchip(sx, sb, ka);
     A(2, 2) = m0 * pchip(hx, ha, ka);
@@ -167,9 +167,9 @@ hydro::Database hulme_hemisphere(const std::filesystem::path& heave_csv,
     const double beta = db.headings_rad[h];
     for (std::size_t k = 0; k < db.omegas_rad_s.size(); ++k) {
       const double w = db.omegas_rad_s[k], kk = w * w / g;
-      const hydro::Matrix6d& A = sd.added_mass[k];
-      const hydro::Matrix6d& B = sd.damping[k];
-      hydro::Vector6c X = hydro::Vector6c::Zero();
+      const Matrix6d& A = sd.added_mass[k];
+      const Matrix6d& B = sd.damping[k];
+      Vector6c X = Vector6c::Zero();
       // Haskind magnitudes, long-wave phases (see the header)
       const double x3 = std::sqrt(2 * rho * g * g * g * B(2, 2) / (w * w * w));
       const std::complex<double> p3(C33 - w * w * A(2, 2), w * B(2, 2));
@@ -181,7 +181,7 @@ hydro::Database hulme_hemisphere(const std::filesystem::path& heave_csv,
       X[1] = x1 * u1 * std::sin(beta);
       for (int i = 0; i < 6; ++i)
         if (std::abs(X[i]) < 1e-12 * x3) X[i] = 0;
-      const hydro::Vector6c fk = hemisphere_froude_krylov(a, kk, beta, rho, g);
+      const Vector6c fk = hemisphere_froude_krylov(a, kk, beta, rho, g);
       sd.froude_krylov[h].push_back(fk);
       sd.scattered[h].push_back(X - fk);
     }

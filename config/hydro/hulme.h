@@ -49,7 +49,7 @@ hydro::Database hulme_hemisphere(const std::filesystem::path& heave_csv,
                                  const HulmeOptions& opts = {});
 
 /// Exact Froude–Krylov force per unit amplitude on the hemisphere (surge, heave) at k, β.
-hydro::Vector6c hemisphere_froude_krylov(double radius_m, double k_rad_m, double beta_rad,
+Vector6c hemisphere_froude_krylov(double radius_m, double k_rad_m, double beta_rad,
                                          double density_kg_m3, double gravity_m_s2);
 
 }  // namespace seaway::config

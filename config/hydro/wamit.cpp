@@ -134,7 +134,7 @@ Exc parse_exc(std::string_view text, const std::string& file, const WamitOptions
   return x;
 }
 
-void fill_exc(const Exc& x, hydro::Database& db, std::vector<std::vector<hydro::Vector6c>>& out,
+void fill_exc(const Exc& x, hydro::Database& db, std::vector<std::vector<Vector6c>>& out,
               const std::string& file) {
   std::vector<double> ws, bs;
   for (const auto& [k, w] : x.omegas) ws.push_back(w);
@@ -146,7 +146,7 @@ void fill_exc(const Exc& x, hydro::Database& db, std::vector<std::vector<hydro::
              bs.size() != db.headings_rad.size()) {
     throw Error(file + ": PER/BETA: frequencies or headings differ from the other excitation file");
   }
-  out.assign(bs.size(), std::vector<hydro::Vector6c>(ws.size(), hydro::Vector6c::Zero()));
+  out.assign(bs.size(), std::vector<Vector6c>(ws.size(), Vector6c::Zero()));
   std::size_t ih = 0;
   for (const auto& [kb, b] : x.betas) {
     std::size_t iw = 0;
@@ -217,7 +217,7 @@ hydro::Database parse_wamit(const WamitTexts& t, const WamitOptions& o) {
                     std::to_string(p.first + 1) + "," + std::to_string(p.second + 1) +
                     ") absent at period " + std::to_string(kTwoPi / r.first) + " s");
     db.omegas_rad_s.push_back(r.first);
-    hydro::Matrix6d a = hydro::Matrix6d::Zero(), b = hydro::Matrix6d::Zero();
+    Matrix6d a = Matrix6d::Zero(), b = Matrix6d::Zero();
     for (const auto& [p, v] : r.second) {
       a(p.first, p.second) = v.first;
       b(p.first, p.second) = v.second;
@@ -227,15 +227,15 @@ hydro::Database parse_wamit(const WamitTexts& t, const WamitOptions& o) {
   }
   // PER = −1 / 0: which is A(∞)? by the trend (closer to A at the highest frequency)
   auto to_mat = [](const std::map<std::pair<int, int>, double>& m) {
-    hydro::Matrix6d a = hydro::Matrix6d::Zero();
+    Matrix6d a = Matrix6d::Zero();
     for (const auto& [p, v] : m) a(p.first, p.second) = v;
     return a;
   };
-  const hydro::Matrix6d& a_hi = sd.added_mass.back();
-  const hydro::Matrix6d& a_lo = sd.added_mass.front();
-  std::vector<hydro::Matrix6d> sp;
+  const Matrix6d& a_hi = sd.added_mass.back();
+  const Matrix6d& a_lo = sd.added_mass.front();
+  std::vector<Matrix6d> sp;
   for (const auto& [per, m] : special) sp.push_back(to_mat(m));
-  auto closer_to_hi = [&](const hydro::Matrix6d& a) {
+  auto closer_to_hi = [&](const Matrix6d& a) {
     return (a - a_hi).norm() <= (a - a_lo).norm();
   };
   if (sp.size() == 2) {
@@ -267,7 +267,7 @@ hydro::Database parse_wamit(const WamitTexts& t, const WamitOptions& o) {
     if (has3) tot = parse_exc(t.three, t.name_three, o);
     if (hasfk) fk = parse_exc(t.three_fk, t.name_three_fk, o);
     if (hassc) sc = parse_exc(t.three_sc, t.name_three_sc, o);
-    std::vector<std::vector<hydro::Vector6c>> T, F, S;
+    std::vector<std::vector<Vector6c>> T, F, S;
     if (hasfk) fill_exc(fk, db, F, t.name_three_fk);
     if (hassc) fill_exc(sc, db, S, t.name_three_sc);
     if (has3) fill_exc(tot, db, T, t.name_three);
@@ -349,7 +349,7 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
   };
   {
     std::ostringstream os;
-    auto special = [&](double per, const hydro::Matrix6d& a) {
+    auto special = [&](double per, const Matrix6d& a) {
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
           if (present(i, j))
@@ -372,7 +372,7 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     write_file_atomic(path(".1"), os.str());
     out.push_back(path(".1"));
   }
-  auto write_exc = [&](const char* ext, const std::vector<std::vector<hydro::Vector6c>>& x) {
+  auto write_exc = [&](const char* ext, const std::vector<std::vector<Vector6c>>& x) {
     std::ostringstream os;
     for (std::size_t k = 0; k < db.excitation_omegas_rad_s.size(); ++k)
       for (std::size_t h = 0; h < db.headings_rad.size(); ++h)
@@ -387,7 +387,7 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     out.push_back(path(ext));
   };
   if (!s.froude_krylov.empty() && !s.scattered.empty()) {
-    std::vector<std::vector<hydro::Vector6c>> tot = s.froude_krylov;
+    std::vector<std::vector<Vector6c>> tot = s.froude_krylov;
     for (std::size_t h = 0; h < tot.size(); ++h)
       for (std::size_t k = 0; k < tot[h].size(); ++k) tot[h][k] += s.scattered[h][k];
     write_exc(".3", tot);

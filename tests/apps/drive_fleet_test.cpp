@@ -97,7 +97,7 @@ TEST(DriveFleet, ASpawnedVesselFloatsAtItsEquilibriumClearOfTheOthers) {
   // its equilibrium in the world's water, the selected vessel's heading
   sim::VesselSpec spec;
   spec.hull = std::make_shared<buoyancy::Hull>(config::load_hull("box_barge"));
-  const buoyancy::Pose eq = sim::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
+  const Pose eq = sim::initial_pose(spec, sim.field()->options().density_kg_m3, 9.81);
   EXPECT_NEAR(sim.vessel_state(k).pose.p_WB.z(), eq.p_WB.z(), 1e-9);
   EXPECT_NEAR(ocean::wrap_pi(ocean::compass_heading_of(sim.vessel_state(k).pose.R_WB)), 0.0, 1e-9);
   // 20 s later (calm water): still floating there, level, at rest

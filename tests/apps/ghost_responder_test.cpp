@@ -45,7 +45,7 @@ TEST(GhostResponder, MotionIsTheSuperpositionAndTheCacheFollowsTurnsAndSpeed) {
   auto expected = [&](double heading, double U) {
     buoyancy::RaoMotion m;
     for (const auto& c : field.components()) {
-      const buoyancy::Vector6c X =
+      const Vector6c X =
           r.response(U, buoyancy::encounter_angle(heading, c.direction_rad), c.omega_rad_s,
                      std::hypot(c.kx(), c.ky()));
       const std::complex<double> e = buoyancy::wave_factor(c, xy.x(), xy.y(), t);

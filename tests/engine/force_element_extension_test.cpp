@@ -52,7 +52,7 @@ TEST(ForceElementExtension, AToyElementShowsUpEverywhereByItself) {
   World w(std::make_shared<const ocean::WaveField>(), wo);
   // at rest at its calm-water equilibrium
   const auto eq = buoyancy::solve_equilibrium(hull.mesh_H, hull.mass_kg, hull.cg_H, 1025.0, 9.81);
-  buoyancy::Pose p;
+  Pose p;
   const Eigen::Isometry3d T = buoyancy::attitude_pose(eq.hydrostatics.attitude);
   p.p_WB = T * hull.cg_H;
   p.R_WB = T.linear();

@@ -111,7 +111,7 @@ std::vector<double> engine_decay(const buoyancy::Hull& hull,
   World w(field, o);
   const double x0 = 0.05;
   const double z_eq = hull.cg_H.z() - 5.0;  // G at KG − T
-  buoyancy::Pose p;
+  Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, z_eq + x0);
   w.add_vessel(hull, ActuatorSpecs{}, std::move(db), "hemi", p);
   std::vector<double> x;

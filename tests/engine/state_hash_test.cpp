@@ -30,9 +30,9 @@ std::uint64_t run(int steps, ThreadPool* pool = nullptr) {
   WorldOptions o;
   o.pool = pool;
   World w(field, o);
-  buoyancy::Pose p;
+  Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, 0.5);
-  buoyancy::Twist tw;
+  Twist tw;
   tw.v_WB = Eigen::Vector3d(1, 0, 0);
   w.add_vessel(hull, "a", p, tw);
   p.p_WB = Eigen::Vector3d(40, 10, 0.6);

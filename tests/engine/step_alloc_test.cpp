@@ -37,9 +37,9 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
       o.pool = parallel ? &pool : nullptr;
       o.added_mass_coriolis = coriolis;
       World w(field, o);
-      buoyancy::Pose p;
+      Pose p;
       p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 6.0);
-      buoyancy::Twist tw;
+      Twist tw;
       tw.v_WB = Eigen::Vector3d(6, 0, 0);
       w.add_vessel(ship, "a", p, tw);
       p.p_WB.x() = 400;
@@ -49,8 +49,8 @@ TEST(StepAlloc, StepAllocatesNothingAfterTheFirstSubstep) {
       c.rudder_rad = 0.2;
       w.set_controls(0, c);
       w.set_controls(1, c);
-      w.set_external_wrench(1, [](double, const buoyancy::Pose&, const buoyancy::Twist& t) {
-        return buoyancy::Wrench{-1e4 * t.v_WB, Eigen::Vector3d::Zero()};
+      w.set_external_wrench(1, [](double, const Pose&, const Twist& t) {
+        return Wrench{-1e4 * t.v_WB, Eigen::Vector3d::Zero()};
       });
       w.step();  // the first substep (Bullet's pools, the pool's first job)
       const long before = g_allocations.load();
@@ -85,7 +85,7 @@ TEST(StepAlloc, DatabaseElementsAllocateNothing) {
     WorldOptions o;
     o.radiation_convolution = convolution;
     World w(field, o);
-    buoyancy::Pose p;
+    Pose p;
     p.p_WB = Eigen::Vector3d(0, 0, hull.cg_H.z() - 5.0);
     w.add_vessel(hull, ActuatorSpecs{}, shared, "hemi", p);
     ASSERT_GE(w.model().vessels[0]->element_index("radiation"), 0);

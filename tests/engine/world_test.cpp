@@ -34,8 +34,8 @@ std::shared_ptr<const ocean::WaveField> calm() {
   return std::make_shared<ocean::WaveField>(std::vector<ocean::WaveComponent>{}, o);
 }
 
-buoyancy::Pose at_draft(const buoyancy::Hull& h, double draft, double heel = 0) {
-  buoyancy::Pose p;
+Pose at_draft(const buoyancy::Hull& h, double draft, double heel = 0) {
+  Pose p;
   p.p_WB = Eigen::Vector3d(0, 0, h.cg_H.z() - draft);
   p.R_WB = Eigen::AngleAxisd(heel, Eigen::Vector3d::UnitX()).toRotationMatrix();
   return p;

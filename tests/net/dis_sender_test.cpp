@@ -21,7 +21,7 @@ struct Capture {
 };
 
 // a steady turn in the world frame starting north at the origin, turning to starboard
-void turn_state(double V, double r, double t, buoyancy::Pose& p, buoyancy::Twist& tw) {
+void turn_state(double V, double r, double t, Pose& p, Twist& tw) {
   const double h = r * t, rho = V / r;
   p.p_WB = {rho * (1 - std::cos(h)), rho * std::sin(h), 0};
   p.R_WB = Eigen::AngleAxisd(M_PI / 2 - h, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -35,8 +35,8 @@ long long turn_pdus(DrAlgorithm a, double T) {
   o.algorithm = a;
   DisSender s(LocalFrame({10, 20, 0}), o, c.out());
   s.add_entity({});
-  buoyancy::Pose p;
-  buoyancy::Twist tw;
+  Pose p;
+  Twist tw;
   for (int k = 0; k <= static_cast<int>(T / 0.05); ++k) {
     turn_state(8.0, 1.0 * M_PI / 180, k * 0.05, p, tw);
     s.update(0, k * 0.05, p, tw);
@@ -49,7 +49,7 @@ TEST(DisSender, HeartbeatOnlyWhenStill) {
   Capture c;
   DisSender s(LocalFrame({0, 0, 0}), {}, c.out());
   s.add_entity({{1, 2, 3}, 3, {}, "still"});
-  buoyancy::Pose p;
+  Pose p;
   for (int k = 0; k <= 6000; ++k) s.update(0, k * 0.005, p, {});  // 30 s
   EXPECT_EQ(s.counts(0).pdus, 7);                                 // t = 0, 5, …, 30
   EXPECT_EQ(s.counts(0).heartbeat, 6);
@@ -78,8 +78,8 @@ TEST(DisSender, PositionThreshold) {
   s.add_entity({});
   double t_sent = -1;
   s.on_sent = [&](const SentRecord& r) { t_sent = r.t; };
-  buoyancy::Pose p;
-  buoyancy::Twist tw;
+  Pose p;
+  Twist tw;
   for (int k = 0; k <= 400; ++k) {
     const double t = k * 0.01;
     tw.v_WB = t < 2.0 ? Eigen::Vector3d(0, 2, 0) : Eigen::Vector3d::Zero();
@@ -98,8 +98,8 @@ TEST(DisReceiver, TracksEntitiesDeadReckonsAndTimesOut) {
   DisSender s(LocalFrame({0, 0, 0}), o, c.out());
   s.add_entity({{1, 1, 1}, 1, {}, "a"});
   s.add_entity({{1, 1, 2}, 1, {}, "b"});
-  buoyancy::Pose p;
-  buoyancy::Twist tw;
+  Pose p;
+  Twist tw;
   tw.v_WB = {3, 0, 0};
   s.update(0, 0.0, p, tw);
   s.update(1, 0.0, p, {});

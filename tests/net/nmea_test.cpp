@@ -48,8 +48,8 @@ TEST(Nmea, RatesAndUtc) {
   o.start_utc_s = parse_utc("2025-06-21T12:00:00Z", "t");
   std::vector<std::string> lines;
   NmeaSender s(LocalFrame({10, 20, 0}), o, [&](const std::string& l) { lines.push_back(l); });
-  buoyancy::Pose p;
-  buoyancy::Twist tw;
+  Pose p;
+  Twist tw;
   tw.w_WB.z() = -0.01;  // turning to starboard at 0.573°/s = 34.4°/min
   for (int k = 0; k <= 2000; ++k) s.update(k * 0.005, p, tw);  // 10 s
   EXPECT_EQ(s.count(Sentence::kGGA), 11);

@@ -36,7 +36,7 @@ TEST(Recorder, WritesAtomicallyAndRowsMatchTheHeader) {
   fs::create_directories(dir);
   static const buoyancy::Hull hull = config::load_hull("box_barge");
   engine::World w(std::make_shared<const ocean::WaveField>());
-  buoyancy::Pose p;
+  Pose p;
   p.p_WB.z() = 0.5;
   w.add_vessel(hull, "barge", p);
   {

@@ -188,7 +188,7 @@ TEST(RegressRobust, ExtraMassCombinesMassGAndInertia) {
   EXPECT_NEAR(h.mass_kg * h.gyradius_m.x() * h.gyradius_m.x(), ixx, 1e-6 * ixx);
   EXPECT_NEAR(h.mass_kg * h.gyradius_m.z() * h.gyradius_m.z(), m * 36, 1e-6 * m * 36);
   // starts where the unloaded hull floats: keel at −2 m, so G' at zg − 2
-  const buoyancy::Pose p = initial_pose(v, 1025.0, 9.81);
+  const Pose p = initial_pose(v, 1025.0, 9.81);
   EXPECT_NEAR(p.p_WB.z(), zg - 2.0, 1e-6);
 }
 
@@ -233,7 +233,7 @@ TEST(RegressRobust, CalmWaterEnergyIsTheHydrostaticPotential) {
   const double rho_g = 1025.0 * 9.81;
   // level at draft T: ∇ = L B T, ∫ z dV = −L B T²/2; G at KG − T above the water
   auto pose_at = [&](double T, double heel) {
-    buoyancy::Pose p;
+    Pose p;
     p.R_WB = Eigen::AngleAxisd(heel, Eigen::Vector3d::UnitX()).toRotationMatrix();
     p.p_WB = Eigen::Vector3d(0, 0, 2.0 - T);
     return p;
@@ -259,7 +259,7 @@ TEST(RegressRobust, CalmWaterEnergyIsTheHydrostaticPotential) {
       buoyancy::compute_hydrostatics(h.mesh_H, a, 1025.0, 9.81, h.mass_kg, h.cg_H);
   EXPECT_NEAR((rp - 2 * u0 + rm) / (dphi * dphi), hs.stiffness(3, 3), 1e-4 * hs.stiffness(3, 3));
   // kinetic: ½ m v² + ½ I ω²
-  buoyancy::Twist tw;
+  Twist tw;
   tw.v_WB = Eigen::Vector3d(1, 2, 0);
   tw.w_WB = Eigen::Vector3d(0.1, 0, 0);
   EXPECT_NEAR(e.kinetic_J(pose_at(2, 0), tw), 0.5 * h.mass_kg * 5 + 0.5 * h.mass_kg * 9 * 0.01,

@@ -47,14 +47,14 @@ TEST(Restraint, WrenchActsInTheCarriagesAxes) {
   c.speed_m_s = 2.0;
   c.tow_force_N = 100.0;
   const engine::ExternalWrench f = restraint_wrench(r, c);
-  buoyancy::Pose p;
+  Pose p;
   p.R_WB = Eigen::AngleAxisd(M_PI / 2 + 0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // at t = 3 s the carriage is at (5, 13); G is 0.5 m ahead of it and 0.2 m to port
   p.p_WB = Eigen::Vector3d(5 - 0.2, 13 + 0.5, -1);
-  buoyancy::Twist tw;
+  Twist tw;
   tw.v_WB = Eigen::Vector3d(-0.3, 2.0 + 0.4, 0);  // surge 0.4 faster than U, sway 0.3 to port
   tw.w_WB = Eigen::Vector3d(0, 0, 0.05);
-  const buoyancy::Wrench w = f(3.0, p, tw);
+  const Wrench w = f(3.0, p, tw);
   const double fx_c = 100.0 - 10 * 0.5 - 1 * 0.4, fy_c = -20 * 0.2 - 2 * 0.3;
   EXPECT_NEAR(w.force_W.y(), fx_c, 1e-9);   // carriage x = world y
   EXPECT_NEAR(w.force_W.x(), -fy_c, 1e-9);  // carriage y = world −x

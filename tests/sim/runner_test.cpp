@@ -138,13 +138,13 @@ TEST(Runner, NonFiniteStateStopsTheRunAfterFlushingTheRecording) {
 
 TEST(Runner, InitialPoseFloatsAtEquilibriumOnTheCompassHeading) {
   const Scenario s = config::read_scenario(box_scenario(1), "box.json", ".");
-  const buoyancy::Pose p = initial_pose(s.vessels[1], 1025, 9.81);  // box_barge, heading north
+  const Pose p = initial_pose(s.vessels[1], 1025, 9.81);  // box_barge, heading north
   const Attitude a = attitude_of(p.R_WB);
   EXPECT_NEAR(a.heading_rad, 0, 1e-9);
   EXPECT_NEAR(p.p_WB.x(), 60, 1e-9);
   // box_barge: draft 2 m, KG 2.5 → G 0.5 m above the water
   EXPECT_NEAR(p.p_WB.z(), 0.5, 1e-3);
-  const buoyancy::Pose q = initial_pose(s.vessels[0], 1025, 9.81);  // heading east = body x → +x
+  const Pose q = initial_pose(s.vessels[0], 1025, 9.81);  // heading east = body x → +x
   EXPECT_NEAR(q.R_WB(0, 0), 1, 1e-9);
   EXPECT_NEAR(attitude_of(q.R_WB).heading_rad, M_PI / 2, 1e-9);
 }

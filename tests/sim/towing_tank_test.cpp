@@ -23,7 +23,7 @@ namespace {
 
 struct Pair {
   TowingResult physics;
-  buoyancy::Vector6c linear;
+  Vector6c linear;
   double k;
 };
 
