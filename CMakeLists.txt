@@ -4,7 +4,7 @@ project(seaway VERSION 0.1.0 LANGUAGES C CXX)
 # seaway — marine dynamics sandbox. The module graph (docs/architecture.md; checked by
 # scripts/check_layering.sh):
 #   core <- ocean <- buoyancy <- hydro <- engine <- sim <- config <- apps
-#   render <- ocean ; net <- ocean ; config_hydro <- hydro ; apps uses every module
+#   render <- ocean ; net <- ocean ; config_hydrodb <- hydro ; apps uses every module
 # Each module is one library target; its link line is the only place it may reach.
 
 set(CMAKE_CXX_STANDARD 20)

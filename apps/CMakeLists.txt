@@ -3,7 +3,7 @@ file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(seaway_apps STATIC ${srcs})
 target_include_directories(seaway_apps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(seaway_apps PUBLIC seaway::config seaway::config_hydro seaway::sim seaway::hydro
+target_link_libraries(seaway_apps PUBLIC seaway::config seaway::config_hydrodb seaway::sim seaway::hydro
                                          seaway::ocean seaway::buoyancy seaway::engine seaway::net
                                          seaway::render nlohmann_json::nlohmann_json)
 add_executable(seaway main.cpp)

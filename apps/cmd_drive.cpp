@@ -345,7 +345,7 @@ int cmd_drive(const std::vector<std::string>& args) {
     }
 
     // --- scene ----------------------------------------------------------------------------------
-    const engine::VesselState vs = sim.ship_state();
+    const engine::VesselTelemetry vs = sim.ship_state();
     render::SceneView view;
     view.camera = vessel_camera(rig, sim.hull(), vs.pose.R_WB, vs.pose.p_WB);
     const double aspect = double(ctx.width()) / double(std::max(1, ctx.height()));

@@ -1,7 +1,7 @@
 // seaway hydro: a hull's hydrodynamic database — WAMIT files, a CSV and plots of A(ω), B(ω),
 // |X(ω)| and the radiation kernel K(t) with its state-space fit, and the fit quality. Also
 // --make-hulme DIR: writes the Hulme (1982) hemisphere database (assets/hydro/) from the
-// published tables (config/hydro/hulme.h documents how).
+// published tables (config/hydrodb/hulme.h documents how).
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -14,9 +14,9 @@
 #include "apps/sweep.h"
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/hulme.h"
-#include "config/hydro/loader.h"
-#include "config/hydro/wamit.h"
+#include "config/hydrodb/hulme.h"
+#include "config/hydrodb/loader.h"
+#include "config/hydrodb/wamit.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "hydro/radiation_kernel.h"

@@ -57,7 +57,7 @@ int cmd_hydrostatics(const std::vector<std::string>& args) {
     if (!(rho > 0.0)) throw UsageError("hydrostatics: --density: must be > 0");
   }
   const double g = ocean::kGravity;
-  buoyancy::Attitude att;
+  buoyancy::FloatingAttitude att;
   if (a.given("heel-deg")) att.heel_rad = deg_to_rad(a.number("heel-deg"));
   if (a.given("trim-deg")) att.trim_rad = deg_to_rad(a.number("trim-deg"));
   if (std::abs(att.heel_rad) >= 0.5 * ocean::kPi || std::abs(att.trim_rad) >= 0.5 * ocean::kPi)

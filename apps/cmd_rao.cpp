@@ -18,7 +18,7 @@
 #include "apps/rao_results.h"
 #include "apps/sweep.h"
 #include "buoyancy/hull.h"
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "buoyancy/rao_closed_form.h"
 #include "buoyancy/rao_table.h"
 #include "config/hull_json.h"
@@ -396,7 +396,7 @@ int cmd_rao(const std::vector<std::string>& args) {
         if (hull) {
           const sim::Restraint rs = sim::towing_restraint(*hull, r.c.omega_e_rad_s, {},
                                                                 r.c.speed_m_s, db.get());
-          buoyancy::LinearModelOptions lo;
+          buoyancy::PanelLinearModelOptions lo;
           lo.extra_stiffness = rs.stiffness;
           lo.extra_damping = rs.damping;
           hydro::LinearModelOptions ho;

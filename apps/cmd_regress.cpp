@@ -1,5 +1,5 @@
 // seaway regress: the unattended physics regression suite. Runs the `expect` sections of
-// scenario files in parallel (engine/runner.h), prints a table (scenario, metric, expected,
+// scenario files in parallel (sim/runner.h), prints a table (scenario, metric, expected,
 // got, tolerance, pass/fail), writes JUnit XML (--junit) and an HTML report (--html), both
 // atomically. A scenario that cannot be read or whose run stops (non-finite state) fails with
 // its one-line message; the others go on. Exit 0 all passed, 1 any failure, 2 usage.

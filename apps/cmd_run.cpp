@@ -1,4 +1,4 @@
-// seaway run: runs a scenario file headless (engine/runner.h), writing the recording and the
+// seaway run: runs a scenario file headless (sim/runner.h), writing the recording and the
 // summary into --out DIR. Progress bar (simulated time, real-time factor) on stderr when it is
 // a terminal, none otherwise. --json prints the summary on stdout. Exit 0 ok, 1 failure (bad
 // scenario, non-finite state), 2 usage.

@@ -77,7 +77,7 @@ void DriveNet::update(const DriveSim& sim) {
   if (t != last_t_) {
     const std::size_t n_phys = std::min(sim.vessel_count(), sim.scenario().vessels.size());
     for (std::size_t i = 0; i < n_phys; ++i) {
-      const engine::VesselState st = sim.vessel_state(i);
+      const engine::VesselTelemetry st = sim.vessel_state(i);
       out_->update(int(i), t, st.pose, st.twist);
     }
     const std::vector<HullPose> tp = sim.traffic_poses();

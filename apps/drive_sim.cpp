@@ -111,7 +111,7 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   // the design as every reader gives it: hull, actuators and hydrodynamic database
   engine::VesselDesign design = config::load_vessel(hull_name);
   auto hull = std::make_shared<const buoyancy::Hull>(std::move(design.hull));
-  const engine::VesselState s = sw_->world().state(int(selected_));
+  const engine::VesselTelemetry s = sw_->world().state(int(selected_));
   const double psi = ocean::compass_heading_of(s.pose.R_WB);
   const double r_new = plan_radius(*hull), r_sel = plan_radius(*sel().hull);
   const double gap =
@@ -262,12 +262,12 @@ const RaoShip* DriveSim::rao_for(const std::shared_ptr<const buoyancy::Hull>& h,
   return e.linear ? e.linear.get() : e.closed.get();
 }
 
-engine::VesselState DriveSim::vessel_state(std::size_t i) const {
+engine::VesselTelemetry DriveSim::vessel_state(std::size_t i) const {
   return sw_->world().state(static_cast<int>(i));
 }
 
 HullPose DriveSim::vessel_pose(std::size_t i) const {
-  const engine::VesselState s = sw_->world().state(static_cast<int>(i));
+  const engine::VesselTelemetry s = sw_->world().state(static_cast<int>(i));
   return hull_pose(*vessels_.at(i).hull, s.pose.R_WB, s.pose.p_WB);
 }
 
@@ -298,7 +298,7 @@ std::optional<buoyancy::RaoMotion> DriveSim::rao_motion(
 }
 
 HullPose DriveSim::ghost_pose() const {
-  const engine::VesselState s = ship_state();
+  const engine::VesselTelemetry s = ship_state();
   const double hdg = ocean::compass_heading_of(s.pose.R_WB);
   const double u = s.twist.v_WB.dot(s.pose.R_WB.col(0));
   const auto m =
@@ -326,7 +326,7 @@ std::vector<HullPose> DriveSim::traffic_poses() const {
 
 TelemetrySample DriveSim::sample(std::size_t i) const {
   const Vessel& v = vessels_.at(i);
-  const engine::VesselState s = sw_->world().state(static_cast<int>(i));
+  const engine::VesselTelemetry s = sw_->world().state(static_cast<int>(i));
   TelemetrySample o;
   o.t_s = sw_->world().time();
   o.vessel = v.name;

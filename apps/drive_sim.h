@@ -150,8 +150,8 @@ class DriveSim {
   HullPose ghost_pose() const;
   std::vector<HullPose> traffic_poses() const;
   const std::vector<TrafficShip>& traffic() const { return traffic_; }
-  engine::VesselState vessel_state(std::size_t i) const;
-  engine::VesselState ship_state() const { return vessel_state(selected_); }
+  engine::VesselTelemetry vessel_state(std::size_t i) const;
+  engine::VesselTelemetry ship_state() const { return vessel_state(selected_); }
   const engine::World& world() const { return sw_->world(); }
 
  private:
@@ -194,7 +194,7 @@ class DriveSim {
   ocean::SeaStateSpec spec_;
   std::shared_ptr<const ocean::WaveField> field_;
   // the World with its helms, built by the one scenario → World builder; its helms()[i]
-  // drives vessels_[i] (engine/helm.h)
+  // drives vessels_[i] (sim/helm.h)
   std::unique_ptr<sim::ScenarioWorld> sw_;
   std::vector<Vessel> vessels_;
   std::vector<TrafficShip> traffic_;

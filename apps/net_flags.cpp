@@ -275,7 +275,7 @@ void NetOut::step(const engine::World& w) {
   const double t = w.time();
   const int n = static_cast<int>(w.vessel_count());
   for (int i = 0; i < n; ++i) {
-    const engine::VesselState st = w.state(i);
+    const engine::VesselTelemetry st = w.state(i);
     update(i, t, st.pose, st.twist);
   }
   for (std::size_t k = 0; k < traffic_.size(); ++k) {

@@ -48,7 +48,7 @@ SnapshotScene::SnapshotScene(const sim::Scenario& scenario, const SnapshotOption
     while (next < want.size() && w.time() >= want[next] - eps) {
       std::vector<CapturedVessel> f;
       for (std::size_t i = 0; i < w.vessel_count(); ++i) {
-        const engine::VesselState s = w.state(static_cast<int>(i));
+        const engine::VesselTelemetry s = w.state(static_cast<int>(i));
         f.push_back({s.pose.R_WB, s.pose.p_WB, s.twist.v_WB});
       }
       // several requested times within one step share the step's state

@@ -7,7 +7,7 @@
 //   - RaoShip: a hull's kinematic RAO vessel, for the ghost of a physics vessel and for
 //     RAO-driven traffic: either the closed-form heave and pitch RAOs (Jensen, Mansour & Olsen
 //     2004, from L, B of the mesh, T the equilibrium draft, C_B = ∇/(L B T); no roll), or the
-//     hull's own linear frequency-domain model (buoyancy/linear_model.h: heave, roll, pitch);
+//     hull's own linear frequency-domain model (buoyancy/panel_linear_model.h: heave, roll, pitch);
 //   - the camera rig of a hull (bridge eye, chase and orbit distances scaled to its length).
 #include <Eigen/Core>
 #include <array>

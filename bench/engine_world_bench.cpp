@@ -19,7 +19,7 @@
 #include "buoyancy/hull.h"
 #include "buoyancy/panel_forces.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "core/thread_pool.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"

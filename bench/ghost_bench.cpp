@@ -12,7 +12,7 @@
 #include "apps/vessel_art.h"
 #include "bench/ship120_fixture.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "hydro/linear_model.h"
 #include "ocean/sea_state.h"
 

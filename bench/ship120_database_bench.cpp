@@ -12,7 +12,7 @@
 #include "bench/ship120_fixture.h"
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "sim/runner.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"

@@ -7,7 +7,7 @@
 
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "engine/vessel_design.h"
 #include "hydro/database.h"
 #include "ocean/sea_state.h"

@@ -28,7 +28,7 @@ struct PanelDragCoefficients {
 
 /// The settings of `"hydrodynamics": {"strip_theory": {...}}` (docs/hulls.md, "Strip theory"):
 /// what hydro::strip_theory computes for the hull. Unset values take defaults chosen from the
-/// hull's size by config/hydro/loader.h.
+/// hull's size by config/hydrodb/loader.h.
 struct StripTheorySettings {
   int stations = 40;  ///< equal strips along the waterline
   int panels = 20;    ///< panels on each half section
@@ -44,7 +44,7 @@ struct StripTheorySettings {
 };
 
 /// The hull file's "hydrodynamics" key: where its hydrodynamic database comes from
-/// (docs/formats.md). Resolved into a hydro::Database by config/hydro/loader.h.
+/// (docs/formats.md). Resolved into a hydro::Database by config/hydrodb/loader.h.
 struct HydrodynamicsSpec {
   enum class Kind { kNone, kWamit, kCapytaine, kBemio, kStripTheory };
   Kind kind = Kind::kNone;  ///< kNone: the constant added_mass/damping estimates

@@ -11,7 +11,7 @@ namespace seaway::buoyancy {
 
 using V3 = Eigen::Vector3d;
 
-Eigen::Isometry3d attitude_pose(const Attitude& a) {
+Eigen::Isometry3d attitude_pose(const FloatingAttitude& a) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() =
       (Eigen::AngleAxisd(a.heel_rad, V3::UnitX()) * Eigen::AngleAxisd(a.trim_rad, V3::UnitY()))
@@ -69,11 +69,11 @@ Integrals integrate(const TriMesh& m, const Eigen::Isometry3d& T, const V3& o) {
 
 }  // namespace
 
-double displaced_volume(const TriMesh& mesh_H, const Attitude& att) {
+double displaced_volume(const TriMesh& mesh_H, const FloatingAttitude& att) {
   return integrate<false>(mesh_H, attitude_pose(att), V3::Zero()).vol;
 }
 
-Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const Attitude& att, double rho, double g,
+Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att, double rho, double g,
                                   double mass_kg, const V3& cg_H) {
   Hydrostatics h;
   h.attitude = att;
@@ -125,7 +125,7 @@ Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const Attitude& att, do
 }
 
 Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& cg_H, double rho,
-                              double g, const EquilibriumOptions& opts, const Attitude& att0) {
+                              double g, const EquilibriumOptions& opts, const FloatingAttitude& att0) {
   SEAWAY_CHECK(mass_kg > 0.0 && rho > 0.0 && g > 0.0, "equilibrium inputs");
   const VolumeProps vp = volume_props(mesh_H);
   const double V = mass_kg / rho;
@@ -140,12 +140,12 @@ Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& c
     throw Error(buf);
   }
   // 1. draft by bisection at the initial heel and trim (volume is monotonic in draft)
-  Attitude a = att0;
+  FloatingAttitude a = att0;
   double immersion_m = 0.0;  // draft above the lowest point: scales the draft's FD step
   {
     // draft range: the hull's vertical extent in the world at this heel and trim
     double lo = 1e300, hi = -1e300;
-    Attitude z0 = a;
+    FloatingAttitude z0 = a;
     z0.draft_m = 0.0;
     const Eigen::Isometry3d T = attitude_pose(z0);
     for (const auto& v : mesh_H.vertices) {
@@ -162,7 +162,7 @@ Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& c
     immersion_m = a.draft_m - lo;
   }
   // 2. Newton on (draft, heel, trim) with a central-difference Jacobian
-  auto residual = [&](const Attitude& at) {
+  auto residual = [&](const FloatingAttitude& at) {
     const Hydrostatics h = compute_hydrostatics(mesh_H, at, rho, g, mass_kg, cg_H);
     const double w = rho * g * V;
     return Eigen::Vector3d((h.volume_m3 - V) / V, h.moment_G_W.x() / (w * By),
@@ -171,10 +171,10 @@ Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& c
   std::vector<int> free = {0};
   if (opts.free_heel) free.push_back(1);
   if (opts.free_trim) free.push_back(2);
-  auto get = [](const Attitude& at, int i) {
+  auto get = [](const FloatingAttitude& at, int i) {
     return i == 0 ? at.draft_m : (i == 1 ? at.heel_rad : at.trim_rad);
   };
-  auto set = [](Attitude& at, int i, double v) {
+  auto set = [](FloatingAttitude& at, int i, double v) {
     (i == 0 ? at.draft_m : (i == 1 ? at.heel_rad : at.trim_rad)) = v;
   };
   Equilibrium eq;
@@ -194,7 +194,7 @@ Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& c
       // steps small against the immersion, so a shallow draft is not stepped out of the water
       const double hstep =
           i == 0 ? 1e-6 * std::min(vp.max_m.z() - vp.min_m.z(), std::max(immersion_m, 1e-9)) : 1e-6;
-      Attitude ap = a, am = a;
+      FloatingAttitude ap = a, am = a;
       set(ap, i, get(a, i) + hstep);
       set(am, i, get(a, i) - hstep);
       const Eigen::Vector3d d = (residual(ap) - residual(am)) / (2 * hstep);
@@ -210,7 +210,7 @@ Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& c
     dx *= scale;
     bool improved = false;
     for (int ls = 0; ls < 30; ++ls) {
-      Attitude an = a;
+      FloatingAttitude an = a;
       for (std::size_t c = 0; c < nf; ++c) set(an, free[c], get(a, free[c]) + dx[c]);
       const Eigen::Vector3d rn = residual(an);
       if (norm(rn) < norm(r)) {

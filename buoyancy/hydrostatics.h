@@ -20,19 +20,19 @@
 namespace seaway::buoyancy {
 
 /// Floating position of a hull in calm water.
-struct Attitude {
+struct FloatingAttitude {
   double draft_m = 0.0;   ///< depth of the hull-frame origin (keel amidships) below z = 0 [m]
   double heel_rad = 0.0;  ///< rotation about x forward, > 0 starboard down [rad]
   double trim_rad = 0.0;  ///< rotation about y port, > 0 bow down [rad]
 };
 
 /// World pose of the hull frame for an attitude: p_W = R p_H + t.
-Eigen::Isometry3d attitude_pose(const Attitude& a);
+Eigen::Isometry3d attitude_pose(const FloatingAttitude& a);
 
 /// Hydrostatic table. Positions in the hull frame are suffixed _H; waterplane quantities are
 /// in world axes (x, y horizontal, aligned with the hull at zero heel and trim).
 struct Hydrostatics {
-  Attitude attitude;
+  FloatingAttitude attitude;
   double rho_kg_m3 = 0.0, g_m_s2 = 0.0;
   double volume_m3 = 0.0;                          ///< displaced volume ∇ [m³]
   double displacement_kg = 0.0;                    ///< ρ ∇ [kg]
@@ -63,11 +63,11 @@ struct Hydrostatics {
 };
 
 /// Table at a given attitude. mass_kg and cg_H (hull frame) enter the moment and GM.
-Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const Attitude& att, double rho_kg_m3,
+Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att, double rho_kg_m3,
                                   double g_m_s2, double mass_kg, const Eigen::Vector3d& cg_H);
 
 /// Displaced volume only (fast path for draft searches).
-double displaced_volume(const TriMesh& mesh_H, const Attitude& att);
+double displaced_volume(const TriMesh& mesh_H, const FloatingAttitude& att);
 
 struct EquilibriumOptions {
   bool free_heel = true;     ///< solve heel (else keep attitude0.heel_rad)
@@ -86,6 +86,6 @@ struct Equilibrium {
 /// Throws seaway::Error when the hull cannot carry the mass (it would sink) or Newton fails.
 Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const Eigen::Vector3d& cg_H,
                               double rho_kg_m3, double g_m_s2, const EquilibriumOptions& opts = {},
-                              const Attitude& attitude0 = {});
+                              const FloatingAttitude& attitude0 = {});
 
 }  // namespace seaway::buoyancy

@@ -9,8 +9,9 @@
 //   volume:    −(e_z · an) Σd/3,  wetted area  A,
 //   drag:      per-panel pressure drag and ITTC-57 skin friction at the centroid
 //              (buoyancy/damping.h) and their moments r_c × F,
-// with A and the drag scaled by the mask. Formulas as panel_forces.cpp's scalar piece loop,
-// which still integrates the clipped pieces.
+// with A and the drag scaled by the mask. Whole submerged triangles and the clipped pieces
+// (written as triangles of their own) both go through this kernel; there is no scalar piece
+// loop beside it.
 //
 // Two implementations of one formula: the portable one and an AVX2 + FMA one
 // (piece_kernel_avx2.cpp, chosen at run time). Both sum triangle t into lane t mod 4 and add

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text.h"
 #include "ocean/constants.h"
 
 namespace seaway::buoyancy {
@@ -20,12 +21,6 @@ using ocean::rad_to_deg;
 
 namespace {
 const char* kDofNames[kDofCount] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-
-std::string num(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 // index i and weight f such that x ≈ (1−f) g[i] + f g[i+1], clamped to the ends
 void bracket(const std::vector<double>& g, double x, std::size_t& i, double& f) {

@@ -74,11 +74,11 @@ RaoTable tabulate_responses(const std::vector<double>& speeds, const std::vector
 
 RaoTable linear_model_table(const Hull& hull, const std::vector<double>& speeds,
                             const std::vector<double>& mus, const std::vector<double>& omegas,
-                            const LinearModelOptions& opts, bool parallel) {
+                            const PanelLinearModelOptions& opts, bool parallel) {
   return tabulate_responses(
       speeds, mus, omegas,
       [&](double U) {
-        auto model = std::make_shared<const LinearModel>(hull, U, opts);
+        auto model = std::make_shared<const PanelLinearModel>(hull, U, opts);
         return [model](double w, double mu) { return model->response(w, mu); };
       },
       "linear model", parallel);

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "buoyancy/hull.h"
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "buoyancy/rao_closed_form.h"
 #include "buoyancy/rao_table.h"
 #include "ocean/wave_field.h"
@@ -82,6 +82,6 @@ RaoTable tabulate_responses(const std::vector<double>& speeds_m_s,
 RaoTable linear_model_table(const Hull& hull, const std::vector<double>& speeds_m_s,
                             const std::vector<double>& mus_rad,
                             const std::vector<double>& omegas_rad_s,
-                            const LinearModelOptions& opts = {}, bool parallel = true);
+                            const PanelLinearModelOptions& opts = {}, bool parallel = true);
 
 }  // namespace seaway::buoyancy

@@ -7,7 +7,7 @@
 #include "buoyancy/hull_generators.h"
 #include "buoyancy/hydrostatics.h"
 #include "buoyancy/mesh_io.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "config/json_reader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -398,7 +398,7 @@ engine::VesselDesign read_vessel(const nlohmann::json& j, const std::string& whe
     }
   }
   // "hydrodynamics": the hull's hydrodynamic database (docs/formats.md); resolved later by
-  // config/hydro/loader.h — only parsed here
+  // config/hydrodb/loader.h — only parsed here
   if (r.has("hydrodynamics")) {
     const auto& hj = j.at("hydrodynamics");
     ObjectReader d(hj, where + ": hydrodynamics");

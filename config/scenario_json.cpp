@@ -6,7 +6,7 @@
 #include <set>
 
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "config/json_reader.h"
 #include "config/sea_state_json.h"
 #include "core/atomic_file.h"
@@ -163,12 +163,12 @@ VesselSpec read_vessel_spec(const nlohmann::json& j, const std::string& file,
   if (r.has("model")) {
     const std::string m = r.string("model");
     if (m == "rao") {
-      v.model = VesselModel::kRao;
+      v.model = MotionModel::kRao;
     } else if (m != "physics") {
       r.fail("model", "expected \"physics\" or \"rao\" (RAO-driven traffic), got \"" + m + "\"");
     }
   }
-  if (v.model == VesselModel::kRao)
+  if (v.model == MotionModel::kRao)
     for (const char* key : {"controls", "schedule", "manoeuvre", "heave_m", "heel_deg", "trim_deg",
                             "extra_mass_kg", "extra_mass_z_m"})
       if (r.has(key))
@@ -198,7 +198,7 @@ VesselSpec read_vessel_spec(const nlohmann::json& j, const std::string& file,
     r.fail("heave_m", "must lie within half the hull's depth of the equilibrium");
   v.speed_m_s = r.number("speed_m_s", 0.0);
   if (std::abs(v.speed_m_s) > 30.0) r.fail("speed_m_s", "must lie within [-30, 30] m/s");
-  if (v.model == VesselModel::kRao && v.speed_m_s < 0.0)
+  if (v.model == MotionModel::kRao && v.speed_m_s < 0.0)
     r.fail("speed_m_s", "must be >= 0 for a RAO-driven vessel (the RAOs are for headway)");
   if (r.has("extra_mass_kg")) {
     v.extra_mass_kg = r.number("extra_mass_kg");
@@ -409,7 +409,7 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
       if (c.t_s > s.duration_s)
         throw Error(file + ": " + index_path("vessels", i) + ".schedule: a command at t_s = " +
                     std::to_string(c.t_s) + " s is after world.duration_s");
-    (v.model == VesselModel::kRao ? s.traffic : s.vessels).push_back(std::move(v));
+    (v.model == MotionModel::kRao ? s.traffic : s.vessels).push_back(std::move(v));
   }
   if (s.vessels.empty())
     r.fail("vessels", "needs at least one physics vessel (all are model \"rao\")");

@@ -27,7 +27,7 @@
 
 namespace seaway::engine {
 
-struct VesselDef;
+struct VesselModel;
 
 /// An extra wrench on a vessel (world axes, about G), e.g. a towing carriage's springs. Called
 /// from the vessel's force stage, so on a pool thread when the world runs on a pool.
@@ -40,7 +40,7 @@ struct ForceInput {
   double t = 0.0;   ///< simulation time at the start of the substep [s]
   double dt = 0.0;  ///< substep [s]
   const ocean::WaveField* field = nullptr;
-  const VesselDef* vessel = nullptr;
+  const VesselModel* vessel = nullptr;
   Pose pose;                            ///< G in the world
   Twist twist;                          ///< world axes
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  ///< velocity of G, body axes [m/s]
@@ -69,7 +69,7 @@ class ForceElement {
   /// hull's constant added mass) — add a term, or replace it.
   virtual void contribute_added_mass(Matrix6d& /*A*/) const {}
   /// Per-vessel state, allocated when Data is bound (may allocate; nullptr = stateless).
-  virtual std::unique_ptr<ElementState> make_state(const VesselDef& /*vessel*/) const {
+  virtual std::unique_ptr<ElementState> make_state(const VesselModel& /*vessel*/) const {
     return nullptr;
   }
   /// The sea state changed (a new wave-field member of the model): re-derive what the state

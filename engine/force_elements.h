@@ -16,7 +16,7 @@ class PressureElement final : public ForceElement {
 
 /// Per-panel pressure drag and ITTC-57 skin friction (buoyancy::integrate_pieces). For a hull
 /// with a hydrodynamic database the pressure drag is that of the steady forward flow only
-/// (PanelModel::steady_pressure_drag, set by VesselDef): radiation damps the oscillations.
+/// (PanelModel::steady_pressure_drag, set by VesselModel): radiation damps the oscillations.
 class PanelDragElement final : public ForceElement {
  public:
   const char* name() const override { return "panel_drag"; }

@@ -164,7 +164,7 @@ void RadiationElement::contribute_added_mass(Matrix6d& A) const {
       a_inf_;  // A(∞) beside what the hull file adds (e.g. the surge added mass strip theory lacks)
 }
 
-std::unique_ptr<ElementState> RadiationElement::make_state(const VesselDef&) const {
+std::unique_ptr<ElementState> RadiationElement::make_state(const VesselModel&) const {
   auto s = std::make_unique<RadiationState>();
   if (convolution_)
     s->convolution.emplace(fit_->kernel, h_);
@@ -264,7 +264,7 @@ bool has_scattered_excitation(const hydro::Database& db) {
 DiffractionElement::DiffractionElement(std::shared_ptr<const hydro::Database> db, double U)
     : db_(std::move(db)), U_(clamp_speed(*db_, U)) {}
 
-std::unique_ptr<ElementState> DiffractionElement::make_state(const VesselDef&) const {
+std::unique_ptr<ElementState> DiffractionElement::make_state(const VesselModel&) const {
   return std::make_unique<DiffractionState>();
 }
 

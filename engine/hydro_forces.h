@@ -54,7 +54,7 @@ class RadiationElement final : public ForceElement {
                    bool convolution = false, const Matrix6d* rigid_body_mass = nullptr);
   const char* name() const override { return "radiation"; }
   void contribute_added_mass(Matrix6d& A) const override;
-  std::unique_ptr<ElementState> make_state(const VesselDef& vessel) const override;
+  std::unique_ptr<ElementState> make_state(const VesselModel& vessel) const override;
   void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const override;
   void advance(const ForceInput& in, ElementState* state) const override;
   const hydro::StateSpaceRadiation& state_space() const { return fit_->ss; }
@@ -85,7 +85,7 @@ class DiffractionElement final : public ForceElement {
  public:
   DiffractionElement(std::shared_ptr<const hydro::Database> db, double speed_m_s);
   const char* name() const override { return "diffraction"; }
-  std::unique_ptr<ElementState> make_state(const VesselDef& vessel) const override;
+  std::unique_ptr<ElementState> make_state(const VesselModel& vessel) const override;
   void rebind(const ocean::WaveField& field, ElementState* state) const override;
   void add_wrench(const ForceInput& in, ElementState* state, BodyWrench& acc) const override;
 

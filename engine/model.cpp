@@ -4,7 +4,7 @@
 
 namespace seaway::engine {
 
-VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
+VesselModel::VesselModel(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
                      const WorldOptions& opts, std::shared_ptr<const hydro::Database> db,
                      ElementList list)
     : database(std::move(db)),
@@ -24,7 +24,7 @@ VesselDef::VesselDef(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
   precondition = mass * (mass + added_mass).inverse();
 }
 
-int VesselDef::element_index(std::string_view element_name) const {
+int VesselModel::element_index(std::string_view element_name) const {
   for (std::size_t k = 0; k < elements.size(); ++k)
     if (element_name == elements[k]->name()) return static_cast<int>(k);
   return -1;

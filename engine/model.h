@@ -1,6 +1,6 @@
 #pragma once
 // The engine's Model (the MuJoCo split: engine/step.h has the Data and the stages): what a
-// scenario defines and a step only reads — the shared wave field, the options and one VesselDef
+// scenario defines and a step only reads — the shared wave field, the options and one VesselModel
 // per vessel (hull, actuator specs, panel model, ordered force elements, added mass and the
 // preconditioner M (M + A)⁻¹). Immutable once a vessel is added. Which force elements a vessel
 // gets is decided in one place, engine/standard_elements.h.
@@ -50,14 +50,14 @@ struct WorldOptions {
   ElementList extra_elements;
 };
 
-/// One vessel's model: immutable once built (engine::make_vessel_def builds the standard one).
-struct VesselDef {
+/// One vessel's model: immutable once built (engine::make_vessel_model builds the standard one).
+struct VesselModel {
   /// The panel model of hull, the elements as given (in this order), the added mass (the
   /// hull's constant A, then each element's contribute_added_mass in order) and the
   /// preconditioner. With a database the per-panel pressure drag acts on the steady forward
   /// flow only (PanelModel::steady_pressure_drag; in full with opts.database_pressure_drag).
   /// The actuators are copied; the hull must outlive the model.
-  VesselDef(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+  VesselModel(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
             const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
             ElementList elements);
   std::shared_ptr<const hydro::Database> database;  ///< nullptr: constant estimates
@@ -77,7 +77,7 @@ struct VesselDef {
 struct Model {
   std::shared_ptr<const ocean::WaveField> field;  ///< the shared wave field
   WorldOptions options;
-  std::vector<std::shared_ptr<const VesselDef>> vessels;
+  std::vector<std::shared_ptr<const VesselModel>> vessels;
 };
 
 }  // namespace seaway::engine

@@ -2,7 +2,8 @@
 // Rudder normal force (no Bullet types: body-frame vectors in, body-frame force out).
 //   F_N = ½ ρ A_R U_R² C_N(α_R),  C_N = f_α sin α_R,  f_α = 6.13 Λ/(Λ + 2.25)
 //   (Fujii & Tuda 1961, as used by the MMG standard method, Yasukawa & Yoshimura 2015),
-//   Λ = span²/area the geometric aspect ratio, α_R = δ − atan2(v_R, u_R) the effective angle.
+//   Λ = span²/area the geometric aspect ratio, α_R = δ + atan2(v_R, u_R) the effective angle
+//   (v_R > 0 to port: a rudder moving to port meets the flow like a port helm; see rudder_force).
 // Stall: past the stall angle α_s, C_N falls over 5° to the flat-plate value 1.1 sin α
 // (post-stall normal-force coefficient of a flat plate, e.g. Hoerner 1965, Fluid-Dynamic
 // Drag, ch. 3) — a smooth drop, not a fit to any particular section.

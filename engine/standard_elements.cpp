@@ -33,12 +33,12 @@ ElementList standard_elements(const buoyancy::Hull& h, const ActuatorSpecs& actu
   return e;
 }
 
-VesselDef make_vessel_def(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+VesselModel make_vessel_model(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
                           const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
                           double speed_m_s, ElementList extra) {
   ElementList e = standard_elements(hull, actuators, opts, database, speed_m_s);
   for (auto& x : extra) e.push_back(std::move(x));
-  return VesselDef(hull, std::move(actuators), std::move(name), opts, std::move(database),
+  return VesselModel(hull, std::move(actuators), std::move(name), opts, std::move(database),
                    std::move(e));
 }
 

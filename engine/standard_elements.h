@@ -24,7 +24,7 @@ ElementList standard_elements(const buoyancy::Hull& hull, const ActuatorSpecs& a
                               double speed_m_s);
 
 /// A vessel's model with the standard elements and `extra` after them.
-VesselDef make_vessel_def(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
+VesselModel make_vessel_model(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
                           const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
                           double speed_m_s, ElementList extra = {});
 

@@ -17,7 +17,7 @@ std::uint64_t state_hash(const World& world) {
   const double t = world.time();
   std::uint64_t h = fnv1a(&t, sizeof t);
   for (std::size_t i = 0; i < world.vessel_count(); ++i) {
-    const VesselState s = world.state(static_cast<int>(i));
+    const VesselTelemetry s = world.state(static_cast<int>(i));
     h = fnv1a(s.pose.p_WB.data(), 3 * sizeof(double), h);
     h = fnv1a(s.pose.R_WB.data(), 9 * sizeof(double), h);
     h = fnv1a(s.twist.v_WB.data(), 3 * sizeof(double), h);

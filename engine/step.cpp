@@ -37,7 +37,7 @@ double seconds_since(clock::time_point t0) {
 
 // the elements behind a stopped run, by name (outside the step proper: it throws next):
 // those whose last wrench is not finite, else the one with the largest force
-std::string element_summary(const VesselDef& vm, const VesselData& v) {
+std::string element_summary(const VesselModel& vm, const VesselData& v) {
   std::string bad;
   std::size_t largest = 0;
   for (std::size_t k = 0; k < vm.elements.size(); ++k) {
@@ -108,7 +108,7 @@ struct Data::Bullet {
   }
 };
 
-VesselData::VesselData(const VesselDef& m)
+VesselData::VesselData(const VesselModel& m)
     : panel_state(m.panels), actuators(*m.hull, m.actuators) {
   element_state.resize(m.elements.size());
   element_wrench.resize(m.elements.size());
@@ -123,7 +123,7 @@ Data::~Data() = default;
 void Data::add_vessel(const Model& m, std::size_t i, const Pose& pose,
                       const Twist& twist) {
   SEAWAY_CHECK(i == vessels_.size() && i < m.vessels.size(), "vessels bound in model order");
-  const VesselDef& vm = *m.vessels[i];
+  const VesselModel& vm = *m.vessels[i];
   auto v = std::make_unique<VesselData>(vm);
   v->panel_state.bind(*m.field);
   v->reference_speed_m_s = twist.v_WB.norm();
@@ -164,7 +164,7 @@ void Data::bind_wave_field(const Model& m) {
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     VesselData& v = *vessels_[i];
     v.panel_state.bind(*m.field);
-    const VesselDef& vm = *m.vessels[i];
+    const VesselModel& vm = *m.vessels[i];
     v.bounds =
         plausibility_bounds(*m.field, *vm.hull, v.reference_speed_m_s, m.options.gravity_m_s2);
     for (std::size_t k = 0; k < vm.elements.size(); ++k)
@@ -255,7 +255,7 @@ void clip_panels(const Model& m, VesselData& v, std::size_t i) {
 
 void integrate_panels(const Model& m, VesselData& v, std::size_t i) {
   const auto t0 = clock::now();
-  const VesselDef& vm = *m.vessels[i];
+  const VesselModel& vm = *m.vessels[i];
   ForceInput& in = v.input;
   // one pass for every element that reads the pieces (buoyancy::integrate_pieces)
   const buoyancy::PieceIntegrals& p = buoyancy::integrate_pieces(
@@ -269,7 +269,7 @@ void integrate_panels(const Model& m, VesselData& v, std::size_t i) {
 
 void update_actuators(const Model& m, VesselData& v, std::size_t i) {
   const auto t0 = clock::now();
-  const VesselDef& vm = *m.vessels[i];
+  const VesselModel& vm = *m.vessels[i];
   ForceInput& in = v.input;
   // the shaft and the rudder move toward the commands over dt, then their forces at the new
   // state for the vessel's velocity through the water (currents are not modelled); the
@@ -290,7 +290,7 @@ void update_actuators(const Model& m, VesselData& v, std::size_t i) {
 
 void apply_force_elements(const Model& m, VesselData& v, std::size_t i) {
   const auto t0 = clock::now();
-  const VesselDef& vm = *m.vessels[i];
+  const VesselModel& vm = *m.vessels[i];
   const ForceInput& in = v.input;
   v.total_B = BodyWrench{};
   v.profile.element_count = 0;
@@ -397,7 +397,7 @@ void check_state(const Model& m, Data& d) {
   // stateful elements advance once per substep from the new kinematics
   for (std::size_t i = 0; i < d.vessels_.size(); ++i) {
     VesselData& v = *d.vessels_[i];
-    const VesselDef& vm = *m.vessels[i];
+    const VesselModel& vm = *m.vessels[i];
     bool any = false;
     for (const auto& s : v.element_state) any = any || s != nullptr;
     if (!any) continue;

@@ -45,7 +45,7 @@ namespace seaway::engine {
 
 /// What the recorder and the apps read of a vessel after a step (its forces: each element's
 /// wrench, World::element_wrench).
-struct VesselState {
+struct VesselTelemetry {
   Pose pose;    ///< G in the world
   Twist twist;  ///< world axes
   Controls controls;
@@ -102,13 +102,13 @@ class ImplausibleState : public NonFiniteState {
 
 /// One vessel's changing state and scratch.
 struct VesselData {
-  explicit VesselData(const VesselDef& m);
+  explicit VesselData(const VesselModel& m);
   buoyancy::PanelState panel_state;  ///< stage 1–3 buffers (and the panel integrals)
   Actuators actuators;               ///< stage 4's state: shaft speeds, pitch, rudder angles
   ActuatorForces actuator_forces;    ///< stage 4's forces (body axes)
   Controls controls;
   ExternalWrench external;
-  VesselState last;  ///< telemetry of the last substep
+  VesselTelemetry last;  ///< telemetry of the last substep
   ForceInput input;  ///< the kinematics and stage outputs the last substep's elements saw
   std::vector<std::unique_ptr<ElementState>> element_state;   ///< one per element (or null)
   std::vector<BodyWrench> element_wrench;                     ///< last substep's, per element

@@ -5,7 +5,7 @@
 // computed by strip theory; resolved by the reader, so every World built from the same file
 // has the same physics). Read by config::load_vessel / read_vessel (config/hull_json.h);
 // engine::World::add_vessel and sim::run_towing_case take one. Not to be confused with
-// engine::VesselDef (engine/step.h), the per-vessel model a World builds from it.
+// engine::VesselModel (engine/step.h), the per-vessel model a World builds from it.
 #include <memory>
 
 #include "buoyancy/hull.h"

@@ -36,8 +36,8 @@ int World::add_vessel(const buoyancy::Hull& hull, const ActuatorSpecs& actuators
                       const Pose& pose, const Twist& twist) {
   Model& m = impl_->model;
   const double U = (pose.R_WB.transpose() * twist.v_WB).x();  // forward speed, body x
-  m.vessels.push_back(std::make_shared<const VesselDef>(
-      make_vessel_def(hull, actuators, name, m.options, std::move(database), U)));
+  m.vessels.push_back(std::make_shared<const VesselModel>(
+      make_vessel_model(hull, actuators, name, m.options, std::move(database), U)));
   impl_->data.add_vessel(m, m.vessels.size() - 1, pose, twist);
   return static_cast<int>(m.vessels.size() - 1);
 }
@@ -66,9 +66,9 @@ void World::run_until(double t) {
 double World::time() const { return impl_->data.time(); }
 double World::substep() const { return impl_->model.options.substep_s; }
 
-VesselState World::state(int i) const {
+VesselTelemetry World::state(int i) const {
   const Data& d = impl_->data;
-  VesselState s = d.vessel(std::size_t(i)).last;
+  VesselTelemetry s = d.vessel(std::size_t(i)).last;
   s.pose = d.pose(std::size_t(i));
   s.twist = d.twist(std::size_t(i));
   return s;

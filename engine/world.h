@@ -77,7 +77,7 @@ class World {
   double time() const;
   double substep() const;
 
-  VesselState state(int i) const;
+  VesselTelemetry state(int i) const;
   void set_controls(int i, const Controls& c);
   /// Sets the controls and puts the actuators at them at once (shaft at speed, rudder at its
   /// angle): a vessel that starts a scenario already under way.

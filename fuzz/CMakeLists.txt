@@ -14,8 +14,8 @@ set(fuzz_libs_scenario seaway::engine seaway::config)
 set(fuzz_libs_rao_csv seaway::buoyancy)
 set(fuzz_libs_wamit4 seaway::buoyancy)
 set(fuzz_libs_dis_pdu seaway::net)             # DIS receive path (net/)
-set(fuzz_libs_wamit seaway::config_hydro)      # WAMIT .1/.3/.hst importer (config/hydro)
-set(fuzz_libs_bem_file seaway::config_hydro)   # Capytaine NetCDF, BEMIO HDF5 importers
+set(fuzz_libs_wamit seaway::config_hydrodb)      # WAMIT .1/.3/.hst importer (config/hydrodb)
+set(fuzz_libs_bem_file seaway::config_hydrodb)   # Capytaine NetCDF, BEMIO HDF5 importers
 
 foreach(name ${fuzz_targets})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})

@@ -1,5 +1,5 @@
-// libFuzzer target for the binary importers (config/hydro/capytaine.h NetCDF, bemio.h HDF5),
-// read as the loader reads them: in a child process (config/hydro/isolated_read.h). The input
+// libFuzzer target for the binary importers (config/hydrodb/capytaine.h NetCDF, bemio.h HDF5),
+// read as the loader reads them: in a child process (config/hydrodb/isolated_read.h). The input
 // is written to a scratch file and read by both; every input must end in a database or one
 // seaway::Error in this process, whatever libnetcdf/libhdf5 do in the child (they are not
 // instrumented; some corrupted files make them abort or segfault: docs/fuzzing.md).
@@ -21,9 +21,9 @@
 #include <set>
 #include <string>
 
-#include "config/hydro/bemio.h"
-#include "config/hydro/capytaine.h"
-#include "config/hydro/isolated_read.h"
+#include "config/hydrodb/bemio.h"
+#include "config/hydrodb/capytaine.h"
+#include "config/hydrodb/isolated_read.h"
 #include "core/error.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// libFuzzer target for scenario JSON (engine/scenario.h read_scenario: world, sea, vessels,
+// libFuzzer target for scenario JSON (sim/scenario.h read_scenario: world, sea, vessels,
 // schedules, manoeuvres, outputs, expect, golden). Loads only; nothing is simulated. Every
 // input ends in a Scenario or a seaway::Error.
 #include <cstddef>

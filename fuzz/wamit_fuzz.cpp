@@ -1,4 +1,4 @@
-// libFuzzer target for the WAMIT importer (config/hydro/wamit.h). The input is split at '\x01'
+// libFuzzer target for the WAMIT importer (config/hydrodb/wamit.h). The input is split at '\x01'
 // bytes into the texts of .1, .3, .3fk, .3sc and .hst. Every input must end in a database or
 // a seaway::Error. Build as fuzz/mesh_fuzz.cpp says, target seaway_wamit_fuzz; run
 //   build/fuzz/fuzz/seaway_wamit_fuzz -max_total_time=180 fuzz/corpus/wamit-work fuzz/corpus/wamit
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "config/hydro/wamit.h"
+#include "config/hydrodb/wamit.h"
 #include "core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "ocean/dispersion.h"
 
 namespace seaway::hydro {
@@ -12,12 +13,6 @@ namespace seaway::hydro {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 void check_axis(const std::vector<double>& a, const std::string& where, const char* field,
                 bool positive, bool allow_empty) {

@@ -1,7 +1,7 @@
 #pragma once
 // A hull's hydrodynamic database: the frequency-domain radiation and excitation coefficients
 // that the Cummins time-domain forces (engine) and the linear frequency-domain model use.
-// Filled by an importer (config/hydro: WAMIT, Capytaine NetCDF, BEMIO HDF5) or by seaway's
+// Filled by an importer (config/hydrodb: WAMIT, Capytaine NetCDF, BEMIO HDF5) or by seaway's
 // strip theory (hydro/strip_theory.h). Plain data: no file format appears here.
 //
 // Conventions (docs/physics.md, "Hydrodynamic database"):

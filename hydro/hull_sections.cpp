@@ -95,7 +95,7 @@ HullStations cut_stations(const buoyancy::Hull& hull, int stations, int panels, 
   if (stations < 2) throw Error(hull.source + ": strip theory: stations: need at least 2");
   buoyancy::EquilibriumOptions eo;
   eo.free_heel = false;
-  buoyancy::Attitude a0;
+  buoyancy::FloatingAttitude a0;
   if (hull.design_draft_m) a0.draft_m = *hull.design_draft_m;
   const buoyancy::Equilibrium eq = buoyancy::solve_equilibrium(hull.mesh_H, hull.mass_kg, hull.cg_H,
                                                                hull.water_density_kg_m3, g, eo, a0);

@@ -15,7 +15,7 @@ namespace seaway::hydro {
 namespace {
 
 // The panel forces the time domain applies to a hull WITH a database (engine/step.cpp:
-// VesselDef): pressure (Froude–Krylov + hydrostatics), skin friction, the per-panel pressure
+// VesselModel): pressure (Froude–Krylov + hydrostatics), skin friction, the per-panel pressure
 // drag of the steady forward flow only (the resistance) and the quadratic part of the hull
 // damping — the oscillatory per-panel pressure drag and the hull file's linear damping stood
 // in for radiation and are off (WorldOptions::database_pressure_drag = false, the default).
@@ -31,7 +31,7 @@ buoyancy::Hull panel_hull(const buoyancy::Hull& hull, const Database* db) {
 
 // ... and the per-panel pressure drag on the steady forward flow only (the time domain's
 // PanelModel::steady_pressure_drag for such a hull)
-buoyancy::LinearModelOptions panel_options(buoyancy::LinearModelOptions o, const Database* db) {
+buoyancy::PanelLinearModelOptions panel_options(buoyancy::PanelLinearModelOptions o, const Database* db) {
   if (db) o.steady_pressure_drag = true;
   return o;
 }

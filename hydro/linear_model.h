@@ -1,7 +1,7 @@
 #pragma once
 // The linear frequency-domain model of a hull with a hydrodynamic database:
 //   X(ω_e) = [−ω_e² (M + A(ω_e)) + i ω_e (B(ω_e) + B_visc) + C]⁻¹ (F_FK + F_sc)
-// M, C, F_FK and B_visc from buoyancy::LinearModel (the linearised panel forces: hydrostatic
+// M, C, F_FK and B_visc from buoyancy::PanelLinearModel (the linearised panel forces: hydrostatic
 // stiffness from the mesh, Froude–Krylov pressure over the mean wetted surface plus the drag
 // driven by the orbital velocity, and the linearised panel and hull damping — the viscous
 // part — of exactly the forces the time domain applies: with a database, skin friction, the
@@ -13,26 +13,26 @@
 // encounter frequency and speed) and F_sc(ω, β, U) from the database, plus the database's own
 // equivalent viscous damping when it has one, as one value at the roll natural frequency
 // (hydro::equivalent_viscous_damping), exactly as the time domain applies it. Without a database
-// (Method::kConstantEstimate) it is buoyancy::LinearModel. Phases are leads over the wave elevation
+// (Method::kConstantEstimate) it is buoyancy::PanelLinearModel. Phases are leads over the wave elevation
 // at G; axes world-aligned with the hull along +x. Valid for small motions; forward speed through
 // the database's speed axis.
 #include <memory>
 #include <optional>
 
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "buoyancy/rao_table.h"
 #include "hydro/database.h"
 
 namespace seaway::hydro {
 
 struct LinearModelOptions {
-  buoyancy::LinearModelOptions panel;  ///< for the buoyancy model (ρ, g, depth, springs)
+  buoyancy::PanelLinearModelOptions panel;  ///< for the buoyancy model (ρ, g, depth, springs)
   InterpolationOptions interpolation;
 };
 
 class LinearModel {
  public:
-  /// db may be nullptr: constant estimates (the hull's A and B), as buoyancy::LinearModel.
+  /// db may be nullptr: constant estimates (the hull's A and B), as buoyancy::PanelLinearModel.
   LinearModel(const buoyancy::Hull& hull, const Database* db, double speed_m_s,
               const LinearModelOptions& opts = {});
 
@@ -46,13 +46,13 @@ class LinearModel {
   /// The hydrodynamic model in use, and its label for tables and legends.
   Method method() const { return db_ ? db_->method : Method::kConstantEstimate; }
   std::string label() const;
-  const buoyancy::LinearModel& panel_model() const { return panel_; }
+  const buoyancy::PanelLinearModel& panel_model() const { return panel_; }
 
  private:
   /// The hull the panel forces are linearised for (without a database: the hull itself; with
   /// one: without the pressure drag and linear hull damping the time domain then leaves out).
   buoyancy::Hull hull_;
-  buoyancy::LinearModel panel_;
+  buoyancy::PanelLinearModel panel_;
   const Database* db_;
   double U_;
   LinearModelOptions opts_;

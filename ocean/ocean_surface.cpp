@@ -6,17 +6,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "core/thread_pool.h"
 
 namespace seaway::ocean {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // smoothstep S(u) = 3u² − 2u³ on [0, 1], clamped: C¹ fade of a component's weight.
 double smoothstep(double u) {

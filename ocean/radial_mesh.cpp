@@ -6,17 +6,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "ocean/constants.h"
 
 namespace seaway::ocean {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::string deg(double rad) {
   char buf[64];

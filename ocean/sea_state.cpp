@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/text.h"
 #include "ocean/spectrum.h"
 
 namespace seaway::ocean {
@@ -27,12 +28,6 @@ const char* sea_type_name(SeaType t) {
 }
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 bool set(double v) { return !std::isnan(v); }
 

@@ -8,6 +8,7 @@
 
 #include "core/cpu.h"
 #include "core/error.h"
+#include "core/text.h"
 #include "core/thread_pool.h"
 #include "ocean/wave_kernel.h"
 
@@ -17,12 +18,6 @@ double WaveComponent::kx() const { return k_rad_m * std::sin(direction_rad); }
 double WaveComponent::ky() const { return k_rad_m * std::cos(direction_rad); }
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // Portable double-precision reference of the kernel sums (also the non-AVX2 fallback).
 template <int NC, int NS>

@@ -40,8 +40,8 @@ for m in "${!allowed[@]}"; do
   done < <(grep -rEo '^#include "[a-z_]+/[^"]+"' --include='*.h' --include='*.cpp' --include='*.inc' "$m" | sed 's/:#/:#/')
 done
 
-# 2. no cycle inside a module (sub-folders such as config/hydro are modules of their own)
-for m in core ocean buoyancy hydro engine sim config config/hydro net render apps; do
+# 2. no cycle inside a module (sub-folders such as config/hydrodb are modules of their own)
+for m in core ocean buoyancy hydro engine sim config config/hydrodb net render apps; do
   [ -d "$m" ] || continue
   edges="$(for f in "$m"/*.h "$m"/*.cpp "$m"/*.inc; do
     [ -e "$f" ] || continue

@@ -22,7 +22,7 @@ mkdir -p "$work"
 cd "$build/work"
 # third-party leaks seaway cannot free (fuzz/lsan.supp says which and why)
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-# bem_file: the libraries run in a child (config/hydro/isolated_read.h), whose address-space limit
+# bem_file: the libraries run in a child (config/hydrodb/isolated_read.h), whose address-space limit
 # ASan cannot have; ASan's allocator refuses > 1 GiB instead (malloc returns NULL, as under the
 # limit), so a corrupted file's multi-gigabyte request is the library's error, not an OOM report
 if [ "$name" = bem_file ]; then
@@ -30,7 +30,7 @@ if [ "$name" = bem_file ]; then
 fi
 # bem_file's long runs read in process (coverage-guided) under libFuzzer's fork mode, which goes on
 # after the crashes libnetcdf/libhdf5 have on some corrupted files (they are the libraries' own;
-# seaway reads in a child and says one line: config/hydro/isolated_read.h). Each crash is kept
+# seaway reads in a child and says one line: config/hydrodb/isolated_read.h). Each crash is kept
 # as build/fuzz/work/bem_file-crash-* (or in fork mode crash-* in build/fuzz/work) for triage.
 if [ "$name" = bem_file ] && [ "${SEAWAY_BEM_FUZZ_IN_PROCESS:-1}" = 1 ]; then
   export SEAWAY_BEM_FUZZ_IN_PROCESS=1

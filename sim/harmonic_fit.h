@@ -4,7 +4,7 @@
 // first-harmonic amplitude √(a² + b²), phase lead ε = atan2(−b, a) over cos ωt. Over whole
 // periods the basis is (nearly) orthogonal, so the first harmonic is insensitive to a mean
 // offset and to the second harmonic a nonlinear response carries. Used by the towing tank
-// (engine/towing_tank.h) and the regular-wave RAO metrics of a scenario (engine/runner.h).
+// (sim/towing_tank.h) and the regular-wave RAO metrics of a scenario (sim/runner.h).
 #include <cstddef>
 #include <vector>
 

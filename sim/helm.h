@@ -1,9 +1,9 @@
 #pragma once
 // The helm stage: what sets each vessel's Controls between physics steps — the one used by
-// `seaway run` (engine/runner.cpp) and `seaway drive` (apps/drive_sim.cpp):
-//   1. the vessel's schedule: timed ControlCommands (engine/schedule.h; the turning-circle and
+// `seaway run` (sim/runner.cpp) and `seaway drive` (apps/drive_sim.cpp):
+//   1. the vessel's schedule: timed ControlCommands (sim/schedule.h; the turning-circle and
 //      stopping manoeuvres are expanded into schedule commands when the scenario is read);
-//   2. its manoeuvre pilot: the closed-loop zig-zag helmsman (engine/manoeuvres.h), which
+//   2. its manoeuvre pilot: the closed-loop zig-zag helmsman (sim/manoeuvres.h), which
 //      overrides the rudder from its start time on;
 //   3. manual override: once a person takes the helm (take()), schedule and pilot stop and
 //      the controls are the person's.

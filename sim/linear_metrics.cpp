@@ -16,7 +16,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 namespace {
 
-// Model: buoyancy::LinearModel or hydro::LinearModel (response, encounter_frequency)
+// Model: buoyancy::PanelLinearModel or hydro::LinearModel (response, encounter_frequency)
 template <class Model>
 std::vector<ResponseLine> response_lines(const Model& model,
                                          const std::vector<ocean::WaveComponent>& waves,
@@ -52,7 +52,7 @@ std::vector<ResponseLine> response_lines(const Model& model,
 
 }  // namespace
 
-std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& model,
+std::vector<ResponseLine> linear_response_lines(const buoyancy::PanelLinearModel& model,
                                                 const std::vector<ocean::WaveComponent>& waves,
                                                 double heading_rad, double x0, double y0) {
   return response_lines(model, waves, heading_rad, x0, y0);

@@ -1,19 +1,19 @@
 #pragma once
 // Scenario metrics that compare a vessel's time-domain response with the linear
-// frequency-domain model of the same hull (buoyancy/linear_model.h), built at run time from
+// frequency-domain model of the same hull (buoyancy/panel_linear_model.h), built at run time from
 // the scenario's own sea and the vessel's restraint (docs/engine.md, "Metrics"). For dof d in
 // {heave, roll, pitch} and the complex response X_d(ω, μ) per unit wave amplitude:
 //   regular sea (one component of amplitude a):
 //     <d>_rao_ratio_linear = |first harmonic at ω_e| / (|X_d| a), the harmonic fitted
-//     (engine/harmonic_fit.h) over the last whole encounter periods after world.transient_s;
+//     (sim/harmonic_fit.h) over the last whole encounter periods after world.transient_s;
 //   irregular sea (components a_i, ω_i, μ_i):
 //     <d>_std_ratio_linear = σ_measured / √(Σ_i ½ a_i² |X_d(ω_i, μ_i)|²), σ over the record
 //       after world.transient_s. The realised components, not the continuous spectrum: the
 //       physics sees exactly these waves, so the spectrum's discretisation and the truncation of
 //       its band (0.1 %–99.5 % energy quantiles) cancel; what remains is the sampling scatter of
-//       σ over a finite record (1–2 % for 30 min, tests/engine/response_spectrum_test.cpp);
+//       σ over a finite record (1–2 % for 30 min, tests/sim/response_spectrum_test.cpp);
 //     <d>_band<b>_ratio_linear, b = 1, 2, 3 = ∫_band Ŝ_measured dω / ∫_band Ŝ_linear dω, Ŝ the
-//       Hann-windowed spectral estimate (engine/response_spectrum.h, one segment: the whole
+//       Hann-windowed spectral estimate (sim/response_spectrum.h, one segment: the whole
 //       record) of the measured record and of the linear model's response to the same
 //       components over the same samples, x_lin(t) = Σ_i a_i |X_d,i| cos(ω_e,i t − θ_i + ε_d,i)
 //       (θ_i the phase of wave i at G's initial position, ε its phase lead), so that the
@@ -28,7 +28,7 @@
 #include <array>
 #include <vector>
 
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "hydro/linear_model.h"
 #include "ocean/wave_field.h"
 
@@ -51,7 +51,7 @@ struct ResponseLine {
 /// The linear model's response to every component of the field (zero-amplitude ones left
 /// out) for a hull at compass heading heading_rad [rad] (μ_i = heading − θ_i: 180° head
 /// seas) moving at the model's speed, G at p0_W (east, north) [m] at t = 0; sorted by ω_e.
-std::vector<ResponseLine> linear_response_lines(const buoyancy::LinearModel& model,
+std::vector<ResponseLine> linear_response_lines(const buoyancy::PanelLinearModel& model,
                                                 const std::vector<ocean::WaveComponent>& waves,
                                                 double heading_rad, double x0_m, double y0_m);
 /// The same with the database model of hydro/linear_model.h (a hull with a hydrodynamic

@@ -17,7 +17,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using ocean::rad_to_deg;
 
-// The linear-model metrics of a restrained vessel (engine/linear_metrics.h): the model is
+// The linear-model metrics of a restrained vessel (sim/linear_metrics.h): the model is
 // built now, from the hull, the vessel's speed and restraint and the sea's own components.
 std::vector<std::pair<std::string, double>> linear_metrics(const MetricInput& in) {
   std::vector<std::pair<std::string, double>> out;
@@ -25,7 +25,7 @@ std::vector<std::pair<std::string, double>> linear_metrics(const MetricInput& in
   const VesselSpec& v = *in.vessel;
   const ocean::WaveField& field = *in.field;
   if (in.t->empty()) return out;
-  buoyancy::LinearModelOptions lo;
+  buoyancy::PanelLinearModelOptions lo;
   lo.density_kg_m3 = field.options().density_kg_m3;
   lo.gravity_m_s2 = in.g_m_s2;
   lo.depth_m = field.options().depth_m;
@@ -72,7 +72,7 @@ std::vector<std::pair<std::string, double>> linear_metrics(const MetricInput& in
   return out;
 }
 
-engine::VesselState final_state(const MetricInput& in) { return in.world->state(in.index); }
+engine::VesselTelemetry final_state(const MetricInput& in) { return in.world->state(in.index); }
 double final_speed(const MetricInput& in) { return in.track->back().u_m_s; }
 double mean_z(const MetricInput& in) {
   return in.samples ? in.z_sum / double(in.samples) : final_state(in).pose.p_WB.z();
@@ -160,7 +160,7 @@ const MetricDef kTable[] = {
        return props.empty() ? 0.0 : props[0].rpm;
      },
      "first propeller's shaft speed at the end"},
-    // linear-model ratios (engine/linear_metrics.h)
+    // linear-model ratios (sim/linear_metrics.h)
     {"heave_rao_ratio_linear", "-", kR,
      [](const MetricInput& in) { return lin(in, "heave_rao_ratio_linear"); },
      "heave first harmonic over the linear RAO"},
@@ -206,7 +206,7 @@ const MetricDef kTable[] = {
     {"pitch_band3_ratio_linear", "-", kI,
      [](const MetricInput& in) { return lin(in, "pitch_band3_ratio_linear"); },
      "pitch spectrum, high band"},
-    // manoeuvres (engine/manoeuvres.h; NaN when not completed)
+    // manoeuvres (sim/manoeuvres.h; NaN when not completed)
     {"approach_speed_m_s", "m/s", MetricScope::kManoeuvre,
      [](const MetricInput& in) { return in.approach_speed_m_s; }, "speed at the manoeuvre's start"},
     {"advance_m", "m", MetricScope::kTurningCircle,
@@ -343,7 +343,7 @@ std::vector<Metric> compute_metrics(const MetricInput& in) {
 }
 
 std::vector<std::string> scenario_metric_names(const Manoeuvre& m) {
-  // the metrics every vessel has and its manoeuvre's (engine/metrics.h)
+  // the metrics every vessel has and its manoeuvre's (sim/metrics.h)
   VesselSpec v;
   v.manoeuvre = m;
   std::vector<std::string> names;

@@ -1,8 +1,8 @@
 #pragma once
 // The scenario metrics as one table (name, unit, which vessels have it, how it is computed),
-// read by the scenario reader to validate `expect` (engine/scenario.cpp) and by the runner to
-// compute the results (engine/runner.cpp), so the two cannot drift apart. Each metric's meaning:
-// docs/engine.md, "Metrics"; the linear-model ratios: engine/linear_metrics.h.
+// read by the scenario reader to validate `expect` (sim/scenario.cpp) and by the runner to
+// compute the results (sim/runner.cpp), so the two cannot drift apart. Each metric's meaning:
+// docs/engine.md, "Metrics"; the linear-model ratios: sim/linear_metrics.h.
 #include <limits>
 #include <optional>
 #include <span>
@@ -56,7 +56,7 @@ class MetricInput {
   const TurningCircle& turning_circle() const;
   const ZigZag& zigzag() const;
   const Stopping& stopping() const;
-  /// A linear-model ratio by name (engine/linear_metrics.h); NaN when not computed.
+  /// A linear-model ratio by name (sim/linear_metrics.h); NaN when not computed.
   double linear(const char* name) const;
 
  private:
@@ -84,7 +84,7 @@ std::vector<Metric> compute_metrics(const MetricInput& in);
 /// Metric names every vessel has, and those of its manoeuvre (docs/engine.md, "Metrics").
 std::vector<std::string> scenario_metric_names(const Manoeuvre& m);
 /// All metric names of vessel v in a sea of sea_components wave components: those above, and
-/// with a restraint the linear-model metrics (engine/linear_metrics.h) — the regular-wave RAO
+/// with a restraint the linear-model metrics (sim/linear_metrics.h) — the regular-wave RAO
 /// ratios with exactly one component, the irregular-sea ratios with two or more.
 std::vector<std::string> scenario_metric_names(const VesselSpec& v, int sea_components);
 /// Why a linear-model metric is not available for v ("" when it is, or for other metrics).

@@ -57,7 +57,7 @@ Recorder::Recorder(const std::filesystem::path& file, const engine::World& world
 }
 
 void append_recording_values(const engine::World& world, int i, std::vector<double>& v) {
-  const engine::VesselState s = world.state(i);
+  const engine::VesselTelemetry s = world.state(i);
   const Eigen::Matrix3d& R = s.pose.R_WB;
   const Attitude a = attitude_of(R);
   for (int k = 0; k < 3; ++k) v.push_back(s.pose.p_WB[k]);

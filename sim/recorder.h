@@ -28,7 +28,7 @@ using ocean::attitude_of;
 std::string recording_header(const engine::World& world);
 
 /// The columns every vessel has, in CSV order, without the "<vessel>." prefix: kinematics,
-/// controls, actuator state, η at G (what golden trajectories may compare: engine/golden.h).
+/// controls, actuator state, η at G (what golden trajectories may compare: sim/golden.h).
 std::vector<std::string> recording_columns();
 
 /// Vessel i's columns in CSV order: recording_columns(), then "<element>_Fx_N" … "_Mz_Nm" for

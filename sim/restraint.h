@@ -7,7 +7,7 @@
 // a natural period T_r long against the wave periods, so the restraint barely acts at the wave
 // frequency (its dynamic stiffness there is (T/T_r)² of the inertia) yet holds the hull
 // against drift forces. Heave, roll and pitch stay free. The same diagonal k, c enter the
-// linear frequency-domain model (buoyancy/linear_model.h, extra_stiffness/extra_damping), so
+// linear frequency-domain model (buoyancy/panel_linear_model.h, extra_stiffness/extra_damping), so
 // both sides carry the same restraint.
 #include <Eigen/Core>
 
@@ -58,8 +58,8 @@ double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose,
 /// speed (the Munk-like N = U (B₆₂(ω, U) − B₆₂(ω, 0)) ψ of v_B ⊃ −Uψ; for strip theory
 /// U² A₂₂(ω), up to ~7× the soft yaw spring for Wigley III at Fn 0.3), which the soft spring
 /// alone cannot hold: twice its largest value over the data's ω (U·B₆₂(∞, U) without zero
-/// speed in the data). The towing tank (engine/towing_tank.h), a scenario's `restraint`
-/// (engine/scenario_world.h) and the linear metrics (engine/metrics.cpp) add the same.
+/// speed in the data). The towing tank (sim/towing_tank.h), a scenario's `restraint`
+/// (sim/scenario_world.h) and the linear metrics (sim/metrics.cpp) add the same.
 double speed_yaw_stiffness(const hydro::Database* db, double speed_m_s);
 
 }  // namespace seaway::sim

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "buoyancy/hydrostatics.h"
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
@@ -49,7 +49,7 @@ struct Drive {
 // E − E_eq of vessel i (docs/engine.md, "Calm-water energy")
 double sample_energy(Drive& d, const engine::World& world, int i) {
   if (!d.energy) return kNaN;
-  const engine::VesselState st = world.state(i);
+  const engine::VesselTelemetry st = world.state(i);
   const double e = d.energy->total_J(st.pose, st.twist) - d.e_ref;
   if (std::isnan(d.e0)) d.e0 = e;
   d.e_max = std::isnan(d.e_max) ? e : std::max(d.e_max, e);
@@ -72,7 +72,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
       opts.field ? opts.field : scenario_wave_field(s);
   std::optional<ThreadPool> pool;
   if (opts.threads > 1 && s.vessels.size() > 1) pool.emplace(opts.threads);
-  // the one scenario → World builder (engine/scenario_world.h), with the helm stage
+  // the one scenario → World builder (sim/scenario_world.h), with the helm stage
   ScenarioWorld sw(s, field, pool ? &*pool : nullptr);
   engine::World& world = sw.world();
   std::vector<Helm>& helms = sw.helms();
@@ -171,7 +171,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
       // track and statistics
       for (std::size_t i = 0; i < drives.size(); ++i) {
         Drive& d = drives[i];
-        const engine::VesselState st = world.state(static_cast<int>(i));
+        const engine::VesselTelemetry st = world.state(static_cast<int>(i));
         const Attitude a = attitude_of(st.pose.R_WB);
         const double u = (st.pose.R_WB.transpose() * st.twist.v_WB).x();
         d.track.push_back(
@@ -216,7 +216,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opts) {
   }
   if (opts.progress && res.ok) opts.progress(world.time(), duration, res.wall_s);
 
-  // metrics: one table (engine/metrics.h), the one the scenario reader validates against
+  // metrics: one table (sim/metrics.h), the one the scenario reader validates against
   for (std::size_t i = 0; i < drives.size(); ++i) {
     const VesselSpec& v = s.vessels[i];
     const Drive& d = drives[i];

@@ -21,7 +21,7 @@ namespace seaway::sim {
 
 enum class ManoeuvreType { kNone, kTurningCircle, kZigZag, kStopping };
 
-/// A standard manoeuvre (engine/manoeuvres.h). Turning circle and stopping are expanded into
+/// A standard manoeuvre (sim/manoeuvres.h). Turning circle and stopping are expanded into
 /// schedule commands at load; the zig-zag is closed-loop (ZigZagPilot) and drives the rudder
 /// from start_s on.
 struct Manoeuvre {
@@ -34,7 +34,7 @@ struct Manoeuvre {
 };
 
 /// A soft surge/sway/yaw restraint to a carriage moving at the vessel's initial speed along its
-/// initial heading (engine/restraint.h); heave, roll and pitch stay free.
+/// initial heading (sim/restraint.h); heave, roll and pitch stay free.
 struct RestraintSpec {
   bool enabled = false;
   double period_s = 0.0;       ///< natural period of the springs [s]
@@ -44,11 +44,11 @@ struct RestraintSpec {
 /// How a vessel moves: physics (engine::World) or RAO-driven traffic (scenario key
 /// "model": "rao": kinematic, a straight course at constant speed, heaving and pitching by its
 /// hull's closed-form RAOs; seaway drive and snapshot draw it, seaway run ignores it).
-enum class VesselModel { kPhysics, kRao };
+enum class MotionModel { kPhysics, kRao };
 
 struct VesselSpec {
   std::string name;
-  VesselModel model = VesselModel::kPhysics;
+  MotionModel model = MotionModel::kPhysics;
   std::shared_ptr<const buoyancy::Hull> hull;
   engine::ActuatorSpecs actuators;      ///< the hull file's propellers and rudders (none: empty)
   /// The hull's hydrodynamic database, resolved by the scenario reader (config/); nullptr:
@@ -136,7 +136,7 @@ struct Scenario {
   /// per-panel pressure drag (far from the mean position, where linear radiation is not valid;
   /// by default it acts on the steady forward flow only)
   bool database_pressure_drag = false;
-  /// The linear-model metrics (engine/linear_metrics.h) use the record from this time on [s];
+  /// The linear-model metrics (sim/linear_metrics.h) use the record from this time on [s];
   /// unset (NaN): half the duration.
   double transient_s = std::numeric_limits<double>::quiet_NaN();
   int sea_components = 0;           ///< number of wave components the sea builds (0 = calm)

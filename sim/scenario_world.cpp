@@ -32,7 +32,7 @@ Pose initial_pose(const VesselSpec& v, double rho, double g) {
   buoyancy::EquilibriumOptions eo;
   eo.free_heel = v.heel_rad == 0.0;
   eo.free_trim = v.trim_rad == 0.0;
-  buoyancy::Attitude a0;
+  buoyancy::FloatingAttitude a0;
   a0.heel_rad = v.heel_rad;
   a0.trim_rad = v.trim_rad;
   a0.draft_m = h.design_draft_m.value_or(0.5 * h.extent_m().z());
@@ -59,7 +59,7 @@ std::vector<std::string> time_step_warnings(const Scenario& s) {
     const buoyancy::Hull& h = *v.hull;
     // undamped natural periods at the calm-water equilibrium (none if the hull sinks)
     try {
-      buoyancy::Attitude a0;
+      buoyancy::FloatingAttitude a0;
       a0.draft_m = h.design_draft_m.value_or(0.5 * h.extent_m().z());
       const auto eq = buoyancy::solve_equilibrium(h.mesh_H, h.mass_kg, h.cg_H, rho, g, {}, a0);
       const Eigen::Matrix<double, 6, 6> M = h.mass_matrix() + h.added_mass;
@@ -125,14 +125,14 @@ int ScenarioWorld::add_vessel(const VesselSpec& v) {
   const int vi = world_->add_vessel(*v.hull, v.actuators, v.database, v.name, st.pose, st.twist);
   if (v.restraint.enabled) {
     // a carriage at the initial pose and speed along the initial heading, pulling with the
-    // calm-water resistance at that speed (engine/restraint.h)
+    // calm-water resistance at that speed (sim/restraint.h)
     Carriage car;
     car.p0_W = st.pose.p_WB;
     car.yaw_rad = ocean::compass_to_yaw(v.heading_rad);
     car.speed_m_s = v.speed_m_s;
     car.tow_force_N = calm_water_tow_force(*v.hull, st.pose, v.speed_m_s, field_->options());
     // with a database at speed the yaw spring also holds the radiation's destabilising yaw
-    // moment (engine/towing_tank.h, speed_yaw_stiffness); the linear metrics add the same
+    // moment (sim/towing_tank.h, speed_yaw_stiffness); the linear metrics add the same
     Restraint rs = soft_restraint(*v.hull, v.restraint.period_s, v.restraint.damping_ratio);
     rs.stiffness(5) += speed_yaw_stiffness(v.database.get(), v.speed_m_s);
     world_->set_external_wrench(vi, restraint_wrench(rs, car));

@@ -1,7 +1,7 @@
 #pragma once
 // The one way from a scenario to a running World. Every command that simulates a scenario —
 // `seaway run`, `regress`, `snapshot` (run_scenario), `drive` (its vessels and the ones
-// it spawns) and `rao`'s towing tank (engine/towing_tank.h) — builds its World here, so the
+// it spawns) and `rao`'s towing tank (sim/towing_tank.h) — builds its World here, so the
 // same scenario gives the same physics whoever builds it: the same world options, each vessel
 // with the database its design carries (VesselSpec::database, resolved by the reader), its
 // initial pose and speed, its restraint (a towing carriage) and its helm, settled.
@@ -47,7 +47,7 @@ std::vector<std::string> time_step_warnings(const Scenario& s);
 /// drag settings; pool: vessels' stages in parallel (nullptr: serial).
 engine::WorldOptions scenario_world_options(const Scenario& s, ThreadPool* pool = nullptr);
 
-/// A scenario's World with its helms (engine/helm.h), one per physics vessel.
+/// A scenario's World with its helms (sim/helm.h), one per physics vessel.
 class ScenarioWorld {
  public:
   /// The World of s: scenario_world_options(s, pool) on field (nullptr: scenario_wave_field(s)),
@@ -59,7 +59,7 @@ class ScenarioWorld {
 
   /// Adds v at the world's current time: G at initial_pose(v), moving at v.speed_m_s along the
   /// body x, with v's hull, actuators and database; a restrained v is held by a carriage
-  /// (engine/restraint.h) pulling with the calm-water resistance; its helm is built from v's
+  /// (sim/restraint.h) pulling with the calm-water resistance; its helm is built from v's
   /// controls, schedule and manoeuvre and the actuators settled at its first command (already
   /// under way). Returns the vessel's index. The spec's hull is kept alive by this object.
   int add_vessel(const VesselSpec& v);

@@ -93,7 +93,7 @@ TowingResult run_towing_case(const engine::VesselDesign& vessel, const TowingCas
   const double we = setup.omega_e_rad_s, k = setup.k_rad_m, A = setup.amplitude_m;
   const double Te = 2.0 * M_PI / we;
   const double U = c.speed_m_s;
-  // the one scenario → World builder (engine/scenario_world.h): the same World a scenario
+  // the one scenario → World builder (sim/scenario_world.h): the same World a scenario
   // with this vessel, restraint and sea gives in seaway run
   ScenarioWorld sw(setup.scenario, setup.field);
   const engine::World& world = sw.world();
@@ -116,7 +116,7 @@ TowingResult run_towing_case(const engine::VesselDesign& vessel, const TowingCas
     sw.step();
     ++step;
     if (step % per) continue;
-    const engine::VesselState s = world.state(v);
+    const engine::VesselTelemetry s = world.state(v);
     const double t = world.time();
     const Eigen::Matrix3d R = s.pose.R_WB * R0.transpose();  // relative to equilibrium
     ts.push_back(t);

@@ -49,7 +49,7 @@ struct TowingResult {
   double omega_e_rad_s = 0.0;
 };
 
-/// The carriage's restraint (engine/restraint.h) at this encounter frequency: natural period
+/// The carriage's restraint (sim/restraint.h) at this encounter frequency: natural period
 /// restraint_period_factor encounter periods — what the linear model must add for consistency.
 Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
                            const TowingOptions& opts = {});
@@ -62,7 +62,7 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
 /// and pitch in head seas, so this changes no head-sea heave or pitch of the linear model.
 Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
                            const TowingOptions& opts, double speed_m_s, const hydro::Database* db);
-/// The towing tank of one case as a scenario (engine/scenario_world.h builds its World): the
+/// The towing tank of one case as a scenario (sim/scenario_world.h builds its World): the
 /// vessel heading east (along world +x) at its equilibrium, towed at the case's speed, held by
 /// a carriage whose springs have restraint_period_factor encounter periods (towing_restraint),
 /// in the case's regular wave ramped in over ramp_periods, with η = A cos ω_e t at G's

@@ -90,7 +90,7 @@ TEST(RunCli, ImplausibleStateExits1AfterTheTimeStepWarning) {
   fs::remove_all(d);
 }
 
-// --list-metrics prints the metrics table (engine/metrics.h) without a scenario
+// --list-metrics prints the metrics table (sim/metrics.h) without a scenario
 TEST(RunCli, ListMetricsPrintsTheTable) {
   const auto r = run_seaway("run --list-metrics");
   ASSERT_EQ(r.code, 0) << r.err;

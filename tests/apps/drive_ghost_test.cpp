@@ -102,7 +102,7 @@ TEST(DriveGhost, SwitchingFromTheClosedFormToTheLinearModelTakesNoStep) {
     RaoShip cf(sim.hull(), nullptr, 1025.0, kG, RaoModel::kClosedForm);
     cf.bind(*sim.field());
     linear.bind(*sim.field());
-    const engine::VesselState st = sim.ship_state();
+    const engine::VesselTelemetry st = sim.ship_state();
     const double hdg = ocean::compass_heading_of(st.pose.R_WB);
     const double u = st.twist.v_WB.dot(st.pose.R_WB.col(0));
     for (double t = sim.time(); t < sim.time() + T; t += T / 40) {

@@ -1,5 +1,5 @@
 // ctest-labels: unit physics
-// One way from a scenario to a running World (engine/scenario_world.h, issue 24): every command
+// One way from a scenario to a running World (sim/scenario_world.h, issue 24): every command
 // builds the same physics from the same scenario. Checked on the bundled default_drive (ship120
 // with its strip-theory database, under way in a JONSWAP sea):
 //  - the drive simulation stepped headless and sim::run_scenario (seaway run, regress and
@@ -49,7 +49,7 @@ TEST(OneWorld, DriveAndRunGiveBitIdenticalTrajectories) {
   sim::RunOptions ro;
   ro.duration_s = T;
   ro.on_step = [&](const engine::World& w) {
-    const engine::VesselState st = w.state(0);
+    const engine::VesselTelemetry st = w.state(0);
     run.push_back({w.time(), st.pose.p_WB, st.twist.v_WB, st.twist.w_WB, st.pose.R_WB});
     return true;
   };
@@ -61,7 +61,7 @@ TEST(OneWorld, DriveAndRunGiveBitIdenticalTrajectories) {
   std::size_t k = 0, mismatches = 0;
   for (; k <= std::size_t(n); ++k) {
     if (k > 0) sim.step(1);
-    const engine::VesselState st = sim.vessel_state(0);
+    const engine::VesselTelemetry st = sim.vessel_state(0);
     const Sample& a = run[k];
     // exact: the same builder, the same stages, the same order of operations
     if (sim.time() != a.t || st.pose.p_WB != a.p || st.pose.R_WB != a.R || st.twist.v_WB != a.v ||

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "buoyancy/hull.h"
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "buoyancy/rao_vessel.h"
 #include "config/hull_json.h"
 #include "ocean/wave_field.h"
@@ -45,7 +45,7 @@ ocean::WaveField regular(double a, double lambda_m, double dir_deg) {
 TEST(LinearRaoTable, GridValuesAreTheModelsResponses) {
   const std::vector<double> mus = linspace(0, M_PI, 5), ws = linspace(0.3, 1.5, 7);
   const RaoTable t = linear_model_table(barge(), {0.0}, mus, ws);
-  const LinearModel m(barge(), 0.0);
+  const PanelLinearModel m(barge(), 0.0);
   ASSERT_TRUE(t.has(Dof::kHeave) && t.has(Dof::kRoll) && t.has(Dof::kPitch));
   EXPECT_FALSE(t.has(Dof::kSurge) || t.has(Dof::kSway) || t.has(Dof::kYaw));
   for (double mu : mus)
@@ -90,7 +90,7 @@ TEST(LinearRaoTable, GhostRollsWithTheSlopeStarboardDownWhereTheSurfaceFalls) {
 
 TEST(LinearRaoTable, BeamSeaRollPeaksAtTheHydrostaticNaturalFrequency) {
   const Hull& h = barge();
-  const LinearModel m(h, 0.0);
+  const PanelLinearModel m(h, 0.0);
   // the box: L 30, B 10, T 2, KG 2.5 (assets/hulls/box_barge.json)
   const double L = 30, B = 10, T = 2, KG = 2.5;
   const double gm = T / 2 + B * B / (12 * T) - KG;

@@ -74,7 +74,7 @@ TEST(PanelForces, CalmWaterHeeledHullMatchesHydrostatics) {
   h.mass_kg = 1;
   const PanelModel m(h);
   PanelState s(m);
-  const Attitude att{0.17, 0.15, -0.02};
+  const FloatingAttitude att{0.17, 0.15, -0.02};
   const Eigen::Isometry3d T = attitude_pose(att);
   Pose pose;
   pose.R_WB = T.linear();

@@ -15,10 +15,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "config/hydro/bemio.h"
-#include "config/hydro/cache.h"
-#include "config/hydro/capytaine.h"
-#include "config/hydro/isolated_read.h"
+#include "config/hydrodb/bemio.h"
+#include "config/hydrodb/cache.h"
+#include "config/hydrodb/capytaine.h"
+#include "config/hydrodb/isolated_read.h"
 #include "core/error.h"
 #include "tests/support/scratch.h"
 
@@ -206,7 +206,7 @@ TEST(Bemio, RejectsMissingFrequenciesAndBodies) {
   EXPECT_THROW(read_bemio(dir / "b.h5", 2), Error);
 }
 
-// --- the loader's way: in a child process (config/hydro/isolated_read.h) -------------------
+// --- the loader's way: in a child process (config/hydrodb/isolated_read.h) -------------------
 
 TEST(IsolatedRead, GivesTheSameDatabaseBitForBit) {
   const auto dir = testing::scratch_dir("isolated_ok");

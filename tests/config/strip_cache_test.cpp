@@ -1,5 +1,5 @@
 // ctest-labels: unit
-// The on-disk database cache (config/hydro/cache.h): a hit returns the stored database without
+// The on-disk database cache (config/hydrodb/cache.h): a hit returns the stored database without
 // computing, any change of the mesh, mass properties or options misses, and a corrupt,
 // truncated or foreign entry is recomputed with one note, never a crash. Tests use their own
 // scratch directory: nothing depends on a warm cache.
@@ -7,8 +7,8 @@
 
 #include <fstream>
 
-#include "config/hydro/cache.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/cache.h"
+#include "config/hydrodb/loader.h"
 #include "core/atomic_file.h"
 #include "hydro/strip_theory.h"
 #include "tests/support/scratch.h"

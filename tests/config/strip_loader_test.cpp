@@ -8,7 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "tests/support/scratch.h"

@@ -1,13 +1,13 @@
 // ctest-labels: unit
 // WAMIT .1/.3/.3fk/.3sc/.hst: export → import round trip (1e-6 relative), the PER = −1/0
 // trend check, ULEN scaling, and one clear error per malformed file.
-#include "config/hydro/wamit.h"
+#include "config/hydrodb/wamit.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "config/hydro/hulme.h"
+#include "config/hydrodb/hulme.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "tests/support/scratch.h"

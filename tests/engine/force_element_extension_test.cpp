@@ -30,7 +30,7 @@ class ToyThrust final : public ForceElement {
  public:
   explicit ToyThrust(double force_N) : f_(force_N) {}
   const char* name() const override { return "toy_thrust"; }
-  std::unique_ptr<ElementState> make_state(const VesselDef&) const override {
+  std::unique_ptr<ElementState> make_state(const VesselModel&) const override {
     return std::make_unique<Counter>();
   }
   void add_wrench(const ForceInput&, ElementState*, BodyWrench& acc) const override {

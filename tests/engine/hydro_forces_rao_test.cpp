@@ -1,6 +1,6 @@
 // ctest-labels: physics slow
 // The bundled hemisphere (R = 5 m) with its Hulme (1982) database in the numerical towing tank
-// (engine/towing_tank.h, U = 0, H/λ = 1/200): the heave RAO of the time-domain model (nonlinear
+// (sim/towing_tank.h, U = 0, H/λ = 1/200): the heave RAO of the time-domain model (nonlinear
 // Froude–Krylov and hydrostatic panels + Cummins radiation memory + scattered excitation)
 // against Hulme's published linear one-degree-of-freedom RAO
 //   |ξ₃/a| = |X₃| / |C₃₃ − ω²(m + A₃₃) + iωB₃₃|,  |X₃| = √(2ρg³B₃₃/ω³) (Haskind, deep water),
@@ -15,8 +15,8 @@
 
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/hulme.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/hulme.h"
+#include "config/hydrodb/loader.h"
 #include "sim/towing_tank.h"
 
 namespace seaway::engine {

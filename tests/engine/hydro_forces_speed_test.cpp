@@ -164,7 +164,7 @@ TEST(HydroForcesSpeed, WigleyTankMatchesLinearModelAtSpeed) {
       tc.steepness = 0.01;
       const sim::TowingResult tr = sim::run_towing_case(design, tc);
       // the linear model with the tank's restraint (its yaw spring holds the radiation's
-      // destabilising yaw moment at speed: engine/towing_tank.h)
+      // destabilising yaw moment at speed: sim/towing_tank.h)
       const sim::Restraint rs = sim::towing_restraint(w.hull, tr.omega_e_rad_s, {}, U, db.get());
       hydro::LinearModelOptions ho;
       ho.panel.extra_stiffness = rs.stiffness;

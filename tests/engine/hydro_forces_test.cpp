@@ -27,8 +27,8 @@
 
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/hulme.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/hulme.h"
+#include "config/hydrodb/loader.h"
 #include "engine/world.h"
 
 namespace seaway::engine {
@@ -129,7 +129,7 @@ TEST(HydroForces, AddedMassIsAInfinity) {
   const buoyancy::Hull hull = config::load_hull("hemisphere");
   auto db = hemisphere_db(hull);
   ASSERT_TRUE(db);
-  const VesselDef def = make_vessel_def(hull, {}, "hemi", WorldOptions{}, db, 0.0);
+  const VesselModel def = make_vessel_model(hull, {}, "hemi", WorldOptions{}, db, 0.0);
   ASSERT_GE(def.element_index("radiation"), 0);
   ASSERT_GE(def.element_index("diffraction"), 0);
   // Hulme: A33(∞) = 0.5 ρ (2/3) π a³

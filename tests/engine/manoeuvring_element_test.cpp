@@ -14,7 +14,7 @@
 #include <cstdio>
 
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "core/error.h"
 #include "engine/hydro_forces.h"
 #include "engine/standard_elements.h"
@@ -36,7 +36,7 @@ struct Ship {
 // The radiation + manoeuvring wrench (body axes, about G) after 400 s at a constant ν'.
 Vector6d settled_wrench(const Ship& s, double U, const Vector6d& nu_prime) {
   WorldOptions opts;
-  const VesselDef def = make_vessel_def(s.hull, s.vessel.actuators, "ship120", opts, s.db, U);
+  const VesselModel def = make_vessel_model(s.hull, s.vessel.actuators, "ship120", opts, s.db, U);
   VesselData data(def);
   std::vector<int> idx;
   for (int k = 0; k < int(def.elements.size()); ++k) {
@@ -91,8 +91,8 @@ TEST(ManoeuvringElement, SteadyDriftAndTurnGetTheHullsTotalDerivatives) {
   // is part of the radiation force the engine applies (engine/hydro_forces.h)
   Vector6d turn = Vector6d::Zero();
   turn(5) = 0.01;
-  const VesselDef def =
-      make_vessel_def(s.hull, s.vessel.actuators, "ship120", WorldOptions{}, s.db, U);
+  const VesselModel def =
+      make_vessel_model(s.hull, s.vessel.actuators, "ship120", WorldOptions{}, s.db, U);
   Vector6d a_g = Vector6d::Zero();
   a_g(1) = U * turn(5);
   const Vector6d ft = settled_wrench(s, U, turn) - (def.added_mass - s.hull.added_mass) * a_g;

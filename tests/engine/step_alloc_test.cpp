@@ -10,7 +10,7 @@
 #include <new>
 
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "core/thread_pool.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"

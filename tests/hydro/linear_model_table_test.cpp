@@ -1,7 +1,7 @@
 // ctest-labels: unit physics
 // hydro::linear_model_table (the RAO ghost's table in `seaway drive`): with a database it
 // tabulates hydro::LinearModel of that database — for the hemisphere, Hulme's (1982) radiation
-// (shared/reference hulme; config/hydro/hulme.cpp) — so a hull whose time domain uses a
+// (shared/reference hulme; config/hydrodb/hulme.cpp) — so a hull whose time domain uses a
 // database is compared with the linear theory of the same hydrodynamics; without one it is the
 // panel model's table (buoyancy::linear_model_table), number for number.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 #include "buoyancy/rao_vessel.h"
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "hydro/linear_model.h"
 
 namespace seaway::hydro {

@@ -13,8 +13,8 @@
 
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
-#include "config/hydro/hulme.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/hulme.h"
+#include "config/hydrodb/loader.h"
 
 namespace seaway::hydro {
 namespace {
@@ -48,7 +48,7 @@ TEST(LinearModel, WithoutDatabaseIsTheConstantEstimate) {
   const buoyancy::Hull hull = config::load_hull("hemisphere");
   const LinearModel lm(hull, nullptr, 0.0);
   EXPECT_EQ(lm.method(), Method::kConstantEstimate);
-  const buoyancy::LinearModel ref(hull, 0.0);
+  const buoyancy::PanelLinearModel ref(hull, 0.0);
   EXPECT_LT((lm.response(1.0, M_PI) - ref.response(1.0, M_PI)).norm(), 1e-12);
 }
 

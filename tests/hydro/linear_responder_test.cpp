@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "config/hull_json.h"
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 #include "hydro/linear_model.h"
 
 namespace seaway::hydro {

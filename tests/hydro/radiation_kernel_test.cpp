@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "config/hydro/hulme.h"
+#include "config/hydrodb/hulme.h"
 #include "hydro/state_space.h"
 
 namespace seaway::hydro {

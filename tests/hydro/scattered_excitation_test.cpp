@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "config/hydro/hulme.h"
+#include "config/hydrodb/hulme.h"
 #include "core/error.h"
 
 namespace seaway::hydro {

@@ -1,6 +1,6 @@
 // ctest-labels: unit physics
-// The harmonic fit (engine/harmonic_fit.h) and the whole-period window on synthetic signals with
-// known answers, and the RAO ratio of engine/linear_metrics.h built on them.
+// The harmonic fit (sim/harmonic_fit.h) and the whole-period window on synthetic signals with
+// known answers, and the RAO ratio of sim/linear_metrics.h built on them.
 #include "sim/harmonic_fit.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // ctest-labels: unit
-// The helm stage (engine/helm.h): schedule, zig-zag pilot and manual override, in the order
+// The helm stage (sim/helm.h): schedule, zig-zag pilot and manual override, in the order
 // `seaway run` and `seaway drive` both use.
 #include "sim/helm.h"
 

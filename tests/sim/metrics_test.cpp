@@ -1,5 +1,5 @@
 // ctest-labels: unit
-// The metrics table (engine/metrics.h): one list read by the scenario reader and the runner, so
+// The metrics table (sim/metrics.h): one list read by the scenario reader and the runner, so
 // what a run reports is exactly what an `expect` may name, for every kind of vessel.
 #include "sim/metrics.h"
 

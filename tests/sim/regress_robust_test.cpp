@@ -253,7 +253,7 @@ TEST(RegressRobust, CalmWaterEnergyIsTheHydrostaticPotential) {
   EXPECT_NEAR((up - um) / (2 * dz), 0.0, 1e-6 * h.mass_kg * 9.81);
   EXPECT_NEAR((up - 2 * u0 + um) / (dz * dz), rho_g * 160.0, 1e-4 * rho_g * 160.0);
   const double rp = e.potential_J(pose_at(2.0, dphi)), rm = e.potential_J(pose_at(2.0, -dphi));
-  buoyancy::Attitude a;
+  buoyancy::FloatingAttitude a;
   a.draft_m = 2.0;
   const buoyancy::Hydrostatics hs =
       buoyancy::compute_hydrostatics(h.mesh_H, a, 1025.0, 9.81, h.mass_kg, h.cg_H);

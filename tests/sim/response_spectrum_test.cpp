@@ -1,6 +1,6 @@
 // ctest-labels: unit physics
-// The Welch spectrum (engine/response_spectrum.h) and the irregular-sea ratios of
-// engine/linear_metrics.h on synthetic records with known answers: a sinusoid puts a²/2 at its
+// The Welch spectrum (sim/response_spectrum.h) and the irregular-sea ratios of
+// sim/linear_metrics.h on synthetic records with known answers: a sinusoid puts a²/2 at its
 // frequency, white noise has a flat density of σ²/ω_Nyquist, a sum of random-phase components
 // has the band energies of its lines; and the sampling scatter of the ratios over 30 minutes.
 #include "sim/response_spectrum.h"

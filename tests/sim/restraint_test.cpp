@@ -1,5 +1,5 @@
 // ctest-labels: unit physics
-// The soft surge/sway/yaw restraint (engine/restraint.h) and its scenario form: stiffness and
+// The soft surge/sway/yaw restraint (sim/restraint.h) and its scenario form: stiffness and
 // damping from the hull's inertia and the period; the wrench in the carriage's axes at any
 // heading; a restrained hull towed in calm water stays with its carriage; the scenario keys
 // `restraint` and `world.transient_s`, and the linear-model metrics' requirements, rejected

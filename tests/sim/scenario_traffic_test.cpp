@@ -37,8 +37,8 @@ TEST(ScenarioTraffic, RaoVesselsAreTrafficAndRunIgnoresThem) {
   ASSERT_EQ(s.vessels.size(), 1u);
   ASSERT_EQ(s.traffic.size(), 1u);
   EXPECT_EQ(s.traffic[0].name, "t");
-  EXPECT_EQ(s.traffic[0].model, VesselModel::kRao);
-  EXPECT_EQ(s.vessels[0].model, VesselModel::kPhysics);
+  EXPECT_EQ(s.traffic[0].model, MotionModel::kRao);
+  EXPECT_EQ(s.vessels[0].model, MotionModel::kPhysics);
   EXPECT_EQ(s.traffic[0].x_m, 500.0);
   EXPECT_NEAR(s.traffic[0].heading_rad, M_PI / 2, 1e-15);
   EXPECT_EQ(s.traffic[0].speed_m_s, 4.0);

@@ -15,7 +15,7 @@
 
 #include <cmath>
 
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 #include "config/hull_json.h"
 
 namespace seaway::sim {
@@ -49,10 +49,10 @@ Pair run(const buoyancy::Hull& h, double fn, double mu, double lambda_over_l) {
   Pair p;
   p.physics = run_towing_case(h, c);
   const Restraint rs = towing_restraint(h, p.physics.omega_e_rad_s);
-  buoyancy::LinearModelOptions lo;
+  buoyancy::PanelLinearModelOptions lo;
   lo.extra_stiffness = rs.stiffness;
   lo.extra_damping = rs.damping;
-  p.linear = buoyancy::LinearModel(h, U, lo).response(w, mu);
+  p.linear = buoyancy::PanelLinearModel(h, U, lo).response(w, mu);
   p.k = k;
   return p;
 }

@@ -1,4 +1,4 @@
-#include "config/hydro/hulme.h"
+#include "config/hydrodb/hulme.h"
 
 #include <algorithm>
 #include <cmath>

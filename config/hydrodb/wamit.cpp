@@ -1,4 +1,4 @@
-#include "config/hydro/wamit.h"
+#include "config/hydrodb/wamit.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "config/hydro/bemio.h"
+#include "config/hydrodb/bemio.h"
 
 #include <hdf5.h>
 

@@ -3,7 +3,7 @@
 // (core/isolated.h): libnetcdf and libhdf5 can abort, segfault or allocate gigabytes on a
 // corrupted file, and that must end in one error line, not a dead `seaway`. The child reads,
 // validates (hydro::validate) and sends the database back as the cache's exact JSON text
-// (config/hydro/cache.h); the parent never touches the libraries' global state.
+// (config/hydrodb/cache.h); the parent never touches the libraries' global state.
 #include <filesystem>
 #include <functional>
 #include <string>

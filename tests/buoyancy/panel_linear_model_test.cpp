@@ -3,7 +3,7 @@
 // Froude–Krylov force in head seas F3 = ρ g ζ B L e^{−kT} sin(kL/2)/(kL/2), the quasi-static
 // long-wave limit (heave → 1, pitch → wave slope), the heave resonance at
 // ω_n = √(C33/(m + A33)), and the linearised damping B33 = C_L L B + B1_33 at rest.
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 
 #include <gtest/gtest.h>
 
@@ -26,10 +26,10 @@ Hull box(const std::string& extra = "") {
   return config::read_hull(nlohmann::json::parse(j), "box.json", ".");
 }
 
-TEST(LinearModel, HeaveFroudeKrylovOfABoxInHeadSeas) {
+TEST(PanelLinearModel, HeaveFroudeKrylovOfABoxInHeadSeas) {
   const Hull h =
       box(R"(, "panel_drag": {"cd_pressure": 0, "cd_suction": 0, "skin_friction": false})");
-  const LinearModel m(h, 0.0);
+  const PanelLinearModel m(h, 0.0);
   for (double lambda : {20.0, 45.0, 90.0, 300.0}) {
     const double k = 2 * M_PI / lambda, w = std::sqrt(kG * k);
     const double x = k * kL / 2;
@@ -41,10 +41,10 @@ TEST(LinearModel, HeaveFroudeKrylovOfABoxInHeadSeas) {
   }
 }
 
-TEST(LinearModel, LongWavesAreQuasiStatic) {
+TEST(PanelLinearModel, LongWavesAreQuasiStatic) {
   const Hull h =
       box(R"(, "panel_drag": {"cd_pressure": 0, "cd_suction": 0, "skin_friction": false})");
-  const LinearModel m(h, 0.0);
+  const PanelLinearModel m(h, 0.0);
   const double lambda = 3000.0, k = 2 * M_PI / lambda, w = std::sqrt(kG * k);
   const Vector6c x = m.response(w, M_PI);
   EXPECT_NEAR(std::abs(x(2)), 1.0, 0.01);
@@ -57,13 +57,13 @@ TEST(LinearModel, LongWavesAreQuasiStatic) {
   EXPECT_NEAR(m.stiffness()(2, 2), kRho * kG * kL * kB, 1e-6 * kRho * kG * kL * kB);
 }
 
-TEST(LinearModel, HeaveResonanceAtTheNaturalFrequency) {
+TEST(PanelLinearModel, HeaveResonanceAtTheNaturalFrequency) {
   const double mass = kRho * kL * kB * kT, a33 = 0.8 * mass;
   const Hull h =
       box(R"(, "added_mass": [0, 0, )" + std::to_string(a33) +
           R"(, 0, 0, 0], "panel_drag": {"cd_pressure": 0, "cd_suction": 0, "skin_friction": false},
                      "damping": {"linear": [0, 0, 2e4, 0, 0, 0]})");
-  const LinearModel m(h, 0.0);
+  const PanelLinearModel m(h, 0.0);
   const double wn = std::sqrt(kRho * kG * kL * kB / (mass + a33));
   // beam seas: heave excitation without the length sinc, so the peak is the oscillator's
   double best_w = 0, best = 0;
@@ -78,18 +78,18 @@ TEST(LinearModel, HeaveResonanceAtTheNaturalFrequency) {
   EXPECT_GT(best, 3.0);  // lightly damped: a real resonance
 }
 
-TEST(LinearModel, DampingLinearisedAtRest) {
+TEST(PanelLinearModel, DampingLinearisedAtRest) {
   const double cl = 500.0, b1 = 3e4;
   const Hull h =
       box(R"(, "panel_drag": {"linear_pressure_pa_s_m": 500, "cd_pressure": 1.0, "cd_suction": 0.5},
                      "damping": {"linear": [0, 0, 30000, 0, 0, 0]})");
-  const LinearModel m(h, 0.0);
+  const PanelLinearModel m(h, 0.0);
   // quadratic drag and friction have zero slope at rest: only the linear terms remain
   EXPECT_NEAR(m.damping()(2, 2), cl * kL * kB + b1, 1e-3 * (cl * kL * kB + b1));
   // surge: the linear drag on the two end faces (area B T each)
   EXPECT_NEAR(m.damping()(0, 0), cl * 2 * kB * kT, 0.01 * cl * 2 * kB * kT);
   // forward speed adds damping (quadratic drag and friction linearised about U)
-  const LinearModel moving(h, 5.0);
+  const PanelLinearModel moving(h, 5.0);
   EXPECT_GT(moving.damping()(0, 0), 1.5 * m.damping()(0, 0));
 }
 
@@ -99,11 +99,11 @@ TEST(LinearModel, DampingLinearisedAtRest) {
 namespace seaway::buoyancy {
 namespace {
 
-TEST(LinearModel, StiffnessAtRestIsTheHydrostaticOne) {
+TEST(PanelLinearModel, StiffnessAtRestIsTheHydrostaticOne) {
   // C = −∂τ/∂q of the panel forces equals the analytic hydrostatic stiffness (WAMIT eq. 3.3)
   for (const char* name : {"box_barge", "wigley3"}) {
     const Hull h = config::load_hull(name);
-    const LinearModel m(h, 0.0);
+    const PanelLinearModel m(h, 0.0);
     const Matrix6d& C = m.stiffness();
     const Matrix6d& H = m.equilibrium().stiffness;
     for (int i : {2, 3, 4})

@@ -1,12 +1,12 @@
-#include "config/hydro/isolated_read.h"
+#include "config/hydrodb/isolated_read.h"
 
 #include <csignal>
 #include <cstring>
 #include <system_error>
 
-#include "config/hydro/bemio.h"
-#include "config/hydro/cache.h"
-#include "config/hydro/capytaine.h"
+#include "config/hydrodb/bemio.h"
+#include "config/hydrodb/cache.h"
+#include "config/hydrodb/capytaine.h"
 #include "core/error.h"
 
 namespace seaway::config {

@@ -27,7 +27,7 @@
 
 namespace seaway::buoyancy {
 
-struct LinearModelOptions {
+struct PanelLinearModelOptions {
   double density_kg_m3 = 0.0;  ///< 0: the hull's design water
   double gravity_m_s2 = 9.81;
   double depth_m = std::numeric_limits<double>::infinity();
@@ -40,11 +40,11 @@ struct LinearModelOptions {
 
 struct PanelModel;  // buoyancy/panel_forces.h
 
-class LinearModel {
+class PanelLinearModel {
  public:
   /// Solves the equilibrium and linearises the panel forces about steady motion at
   /// speed_m_s (hull heading along world +x).
-  LinearModel(const Hull& hull, double speed_m_s, const LinearModelOptions& opts = {});
+  PanelLinearModel(const Hull& hull, double speed_m_s, const PanelLinearModelOptions& opts = {});
 
   /// Complex response per unit wave amplitude (surge, sway, heave [m/m]; roll, pitch, yaw
   /// [rad/m]) to a wave of frequency omega [rad/s] at encounter angle mu [rad].
@@ -67,7 +67,7 @@ class LinearModel {
   /// The hull's panels, built once (immutable, shared by copies; excitation() is called per
   /// frequency and heading, from several threads at once)
   std::shared_ptr<const PanelModel> panels_;
-  LinearModelOptions opts_;
+  PanelLinearModelOptions opts_;
   double rho_, U_;
   Matrix6d M_, A_, B_, C_;
   Hydrostatics eq_;

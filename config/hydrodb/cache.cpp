@@ -1,4 +1,4 @@
-#include "config/hydro/cache.h"
+#include "config/hydrodb/cache.h"
 
 #include <cctype>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "buoyancy/linear_model.h"
+#include "buoyancy/panel_linear_model.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -19,7 +19,7 @@ Eigen::Matrix<double, 6, 1> stack(const Wrench& w) {
 
 }  // namespace
 
-LinearModel::LinearModel(const Hull& hull, double speed, const LinearModelOptions& opts)
+PanelLinearModel::PanelLinearModel(const Hull& hull, double speed, const PanelLinearModelOptions& opts)
     : hull_(hull), opts_(opts), U_(speed) {
   rho_ = opts.density_kg_m3 > 0.0 ? opts.density_kg_m3 : hull.water_density_kg_m3;
   const Equilibrium e =
@@ -101,12 +101,12 @@ LinearModel::LinearModel(const Hull& hull, double speed, const LinearModelOption
   }
 }
 
-double LinearModel::encounter_frequency(double omega, double mu) const {
+double PanelLinearModel::encounter_frequency(double omega, double mu) const {
   const double k = ocean::wavenumber(omega, opts_.depth_m, opts_.gravity_m_s2);
   return omega - k * U_ * std::cos(mu);
 }
 
-Vector6c LinearModel::excitation(double omega, double mu) const {
+Vector6c PanelLinearModel::excitation(double omega, double mu) const {
   // a tiny wave whose elevation at G is a cos(ω_e t) for the hull towed along +x; wave
   // travelling at angle μ from the hull's x axis (toward +y): compass direction 90° − μ.
   const double a = 1e-4 * std::min(1.0, hull_.extent_m().x());
@@ -145,7 +145,7 @@ Vector6c LinearModel::excitation(double omega, double mu) const {
   return F;
 }
 
-Vector6c LinearModel::response(double omega, double mu) const {
+Vector6c PanelLinearModel::response(double omega, double mu) const {
   const double we = encounter_frequency(omega, mu);
   Eigen::Matrix<std::complex<double>, 6, 6> H;
   const std::complex<double> i(0.0, 1.0);

@@ -1,4 +1,4 @@
-#include "config/hydro/loader.h"
+#include "config/hydrodb/loader.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "buoyancy/hydrostatics.h"
-#include "config/hydro/cache.h"
-#include "config/hydro/isolated_read.h"
-#include "config/hydro/wamit.h"
+#include "config/hydrodb/cache.h"
+#include "config/hydrodb/isolated_read.h"
+#include "config/hydrodb/wamit.h"
 #include "core/error.h"
 #include "hydro/strip_theory.h"
 #include "ocean/constants.h"

@@ -1,4 +1,4 @@
-#include "config/hydro/capytaine.h"
+#include "config/hydrodb/capytaine.h"
 
 #include <netcdf.h>
 

@@ -18,7 +18,7 @@ namespace seaway::config {
 /// nullopt when the hull has no database (constant estimates). Throws Error naming the hull
 /// file and the database file on failure. A strip_theory database is computed by
 /// hydro::strip_theory with strip_theory_options() and kept in the on-disk cache of
-/// config/hydro/cache.h (default_cache_dir(); notes on stderr).
+/// config/hydrodb/cache.h (default_cache_dir(); notes on stderr).
 std::optional<hydro::Database> load_hydrodynamics(const buoyancy::Hull& hull);
 /// The same with an explicit cache directory (empty: no cache) and note sink.
 std::optional<hydro::Database> load_hydrodynamics(
