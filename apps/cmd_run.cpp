@@ -177,7 +177,9 @@ int cmd_run(const std::vector<std::string>& args) {
   const sim::Scenario s = config::load_scenario(a.positionals()[0]);
   for (const auto& v : s.vessels)
     for (const auto& w : v.hull->warnings) std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
-  for (const auto& w : sim::time_step_warnings(s))
+  // the scenario's sea, built once for the checks, the network traffic and the run
+  const std::shared_ptr<const ocean::WaveField> field = sim::scenario_wave_field(s);
+  for (const auto& w : sim::time_step_warnings(s, *field))
     std::fprintf(stderr, "seaway: warning: %s\n", w.c_str());
   if (!s.traffic.empty())
     std::fprintf(stderr,
@@ -191,7 +193,7 @@ int cmd_run(const std::vector<std::string>& args) {
     throw Error(out.string() + ": cannot create the output directory" +
                 (ec ? ": " + ec.message() : std::string()));
 
-  const std::unique_ptr<NetOut> net = NetOut::from_args(a, s);
+  const std::unique_ptr<NetOut> net = NetOut::from_args(a, s, field);
   recover_partials(out);  // what a killed earlier run left here
   if (s.outputs.recording.empty())
     std::fprintf(stderr,
@@ -199,6 +201,7 @@ int cmd_run(const std::vector<std::string>& args) {
                  s.file.c_str());
 
   sim::RunOptions ro;
+  ro.field = field;
   ro.out_dir = out;
   ro.duration_s = duration;
   if (a.given("threads")) {

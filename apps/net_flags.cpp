@@ -134,7 +134,8 @@ struct NetOut::Traffic {
 
 NetOut::NetOut() = default;
 
-std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const sim::Scenario& s) {
+std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const sim::Scenario& s,
+                                          std::shared_ptr<const ocean::WaveField> field) {
   if (!a.given("dis") && !a.given("nmea")) return nullptr;
   std::unique_ptr<NetOut> o(new NetOut());
   o->frame_ = net::LocalFrame(origin_for(a, s));
@@ -143,7 +144,7 @@ std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const sim::Scenari
   for (const auto& v : s.traffic) o->names_.push_back(v.name);
   o->real_time_ = a.flag_set("real-time");
   if (!s.traffic.empty()) {
-    o->field_ = sim::scenario_wave_field(s);
+    o->field_ = field ? std::move(field) : sim::scenario_wave_field(s);
     for (const auto& v : s.traffic) {
       auto t = std::make_unique<Traffic>();
       t->spec = &v;

@@ -41,7 +41,9 @@ class NetOut {
  public:
   /// nullptr when neither --dis nor --nmea was given. Vessels: the scenario's physics vessels
   /// then its traffic, entity numbers first, first + 1, … (--dis-id SITE:APP:FIRST).
-  static std::unique_ptr<NetOut> from_args(const ArgParser& a, const sim::Scenario& s);
+  /// field: the scenario's wave field when the caller has built it (nullptr: built here).
+  static std::unique_ptr<NetOut> from_args(const ArgParser& a, const sim::Scenario& s,
+                                           std::shared_ptr<const ocean::WaveField> field = nullptr);
   ~NetOut();
   /// Vessel i (physics vessels, then traffic) after a step at simulation time t.
   void update(int i, double t, const Pose& pose, const Twist& twist);

@@ -400,8 +400,10 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
   const auto& arr = r.array("vessels");
   if (arr.empty()) r.fail("vessels", "needs at least one vessel");
   std::set<std::string> names;
+  std::vector<std::string> hull_paths[2];  // "vessels[i].hull" of the physics vessels, traffic
   for (std::size_t i = 0; i < arr.size(); ++i) {
     VesselSpec v = read_vessel_spec(arr[i], file, index_path("vessels", i), base_dir);
+    hull_paths[v.model == MotionModel::kRao].push_back(index_path("vessels", i) + ".hull");
     if (!names.insert(v.name).second)
       throw Error(file + ": " + index_path("vessels", i) + ".name: duplicate vessel name '" +
                   v.name + "'");
@@ -505,12 +507,13 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
   // the vessels' hydrodynamic databases, once everything else is known to be valid: each for
   // the hull as it sails (a load aboard moves G, the database's reference point)
   if (hydrodynamics == Hydrodynamics::kResolve) {
-    for (auto* list : {&s.vessels, &s.traffic}) {
-      for (VesselSpec& v : *list) {
+    for (int list = 0; list < 2; ++list) {
+      std::vector<VesselSpec>& vs = list == 0 ? s.vessels : s.traffic;
+      for (std::size_t k = 0; k < vs.size(); ++k) {
         try {
-          v.database = shared_hydrodynamics(*v.hull);
+          vs[k].database = shared_hydrodynamics(*vs[k].hull);
         } catch (const Error& e) {
-          throw Error(file + ": vessel '" + v.name + "': hull: " + e.what());
+          throw Error(file + ": " + hull_paths[list][k] + ": " + e.what());
         }
       }
     }

@@ -50,9 +50,13 @@ Pose initial_pose(const VesselSpec& v, double rho, double g) {
 }
 
 std::vector<std::string> time_step_warnings(const Scenario& s) {
+  return time_step_warnings(s, *scenario_wave_field(s));
+}
+
+std::vector<std::string> time_step_warnings(const Scenario& s, const ocean::WaveField& sea) {
   std::vector<std::string> out;
   const double dt = s.time_step_s;
-  const auto field = scenario_wave_field(s);
+  const ocean::WaveField* const field = &sea;
   const double rho = field->options().density_kg_m3, g = 9.81;
   char line[512];
   for (const auto& v : s.vessels) {

@@ -41,6 +41,8 @@ inline constexpr double kMinSubstepsPerPeriod = 20.0;
 /// highest component frequency, met at the vessel's initial speed in head seas: ω_e = ω + k U)
 /// does. Text: "<file>: time_step_s 0.05 s: only 2.3 steps per heave period 0.116 s of vessel
 /// 'ball' (at least 20 resolve it)".
+/// field: the scenario's wave field when the caller has built it (scenario_wave_field(s)).
+std::vector<std::string> time_step_warnings(const Scenario& s, const ocean::WaveField& field);
 std::vector<std::string> time_step_warnings(const Scenario& s);
 
 /// The world options of a scenario: its time step, added-mass Coriolis and database pressure

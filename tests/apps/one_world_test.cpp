@@ -9,13 +9,18 @@
 //    reading a hull or a scenario resolves the database into the design (no global hook).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "apps/drive_sim.h"
 #include "config/hull_json.h"
 #include "config/scenario_json.h"
+#include "core/error.h"
 #include "sim/runner.h"
 #include "sim/scenario_world.h"
 #include "sim/towing_tank.h"
@@ -120,6 +125,36 @@ TEST(OneWorld, EveryCommandsWorldHasTheDatabaseElements) {
   EXPECT_EQ(barge.database, nullptr);
   // and reading without resolving leaves it to the caller
   EXPECT_EQ(config::load_vessel("wigley3", config::Hydrodynamics::kSpecOnly).database, nullptr);
+}
+
+// A database that cannot be read fails the scenario at load with one line naming the scenario,
+// the vessel's hull and the database file, before anything runs.
+TEST(OneWorld, ABadDatabaseFailsTheScenarioAtLoadNamingTheFiles) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("seaway_bad_db_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  nlohmann::json hull = nlohmann::json::parse(
+      std::ifstream(std::string(SEAWAY_SOURCE_DIR) + "/assets/hulls/hemisphere.json"));
+  ASSERT_TRUE(hull.contains("hydrodynamics"));
+  for (const char* k : {"mesh", "visual_mesh"})
+    if (hull.contains(k) && hull[k].is_string())
+      hull[k] = std::string(SEAWAY_SOURCE_DIR) + "/assets/hulls/" + hull[k].get<std::string>();
+  hull["hydrodynamics"]["wamit"] = "broken.1";
+  std::ofstream(d / "broken.1") << "not a WAMIT file\n1 2\n";
+  std::ofstream(d / "hemi.json") << hull.dump();
+  std::ofstream(d / "s.json") << R"({"world": {"duration_s": 1, "time_step_s": 0.01,
+    "sea": {"type": "regular", "height_m": 0.5, "period_s": 6}},
+    "vessels": [{"name": "h", "hull": {"file": "hemi.json"}}]})";
+  std::string what;
+  try {
+    (void)config::load_scenario((d / "s.json").string());
+  } catch (const Error& e) {
+    what = e.what();
+  }
+  fs::remove_all(d);
+  EXPECT_NE(what.find("s.json: vessels[0].hull: "), std::string::npos) << what;
+  EXPECT_NE(what.find("broken.1"), std::string::npos) << what;
+  EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
 }
 
 }  // namespace
