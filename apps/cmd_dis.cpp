@@ -19,11 +19,11 @@
 #include "apps/net_flags.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "sim/recorder.h"
 #include "net/dis_receiver.h"
 #include "net/geodesy.h"
 #include "net/udp_socket.h"
 #include "ocean/constants.h"
+#include "sim/recorder.h"
 
 namespace seaway::apps {
 

@@ -135,10 +135,9 @@ Outcome run_one(const std::string& file) {
         throw Error(where + ": no such golden file: create it with `seaway regress " +
                     "--update-golden " + file + "` (and check the trajectory before committing)");
       const sim::Channels golden = sim::read_channels_csv(s.golden->file);
-      golden_rows(
-          *s.golden,
-          sim::compare_channels(golden, r.golden_channels, channel_names(*s.golden), where),
-          o.rows);
+      golden_rows(*s.golden,
+                  sim::compare_channels(golden, r.golden_channels, channel_names(*s.golden), where),
+                  o.rows);
     }
   } catch (const std::exception& e) {
     o.ok = false;
@@ -175,8 +174,8 @@ Update update_one(const std::string& file) {
     std::string old_state = "created";
     if (fs::exists(s.golden->file)) {
       try {
-        diffs = sim::compare_channels(sim::read_channels_csv(s.golden->file),
-                                         r.golden_channels, names, s.golden->file.string());
+        diffs = sim::compare_channels(sim::read_channels_csv(s.golden->file), r.golden_channels,
+                                      names, s.golden->file.string());
         old_state = "updated";
       } catch (const std::exception& e) {
         old_state = "replaced (the old file could not be compared: " + one_line(e.what()) + ")";

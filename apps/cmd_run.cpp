@@ -20,8 +20,8 @@
 #include "config/scenario_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "sim/metrics.h"
 #include "engine/plausibility.h"
+#include "sim/metrics.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
 

@@ -15,12 +15,12 @@
 #include "apps/commands.h"
 #include "apps/snapshot_scene.h"
 #include "core/error.h"
-#include "sim/scenario.h"
 #include "ocean/angles.h"
 #include "render/cameras.h"
 #include "render/context.h"
 #include "render/image.h"
 #include "render/renderer.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 

@@ -219,8 +219,7 @@ void DrivePanels::helm_panel(DriveSim& sim, const TelemetrySample& s, DriveUi& u
   if (ImGui::CollapsingHeader("forces (body axes, about G)")) {
     const engine::World& w = sim.world();
     const int i = int(sim.selected());
-    ImGui::Text("%-20s %9s %9s %9s %10s %7s", "element", "X kN", "Y kN", "Z kN", "|M| kN m",
-                "us");
+    ImGui::Text("%-20s %9s %9s %9s %10s %7s", "element", "X kN", "Y kN", "Z kN", "|M| kN m", "us");
     for (std::size_t k = 0; k < w.element_count(i); ++k) {
       const BodyWrench& f = w.element_wrench(i, k);
       ImGui::Text("%-20s %9.1f %9.1f %9.1f %10.1f %7.1f", w.element_name(i, k),

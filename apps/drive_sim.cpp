@@ -9,9 +9,9 @@
 #include "buoyancy/encounter.h"
 #include "config/hull_json.h"
 #include "core/error.h"
-#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
+#include "sim/runner.h"
 
 namespace seaway::apps {
 
@@ -54,8 +54,8 @@ DriveSim::DriveSim(const sim::Scenario& scenario) : scenario_(scenario) {
   rho_ = field_->options().density_kg_m3;
   g_ = engine::WorldOptions{}.gravity_m_s2;
   for (const sim::VesselSpec& v : scenario_.traffic)
-    traffic_.push_back({v.name, v.hull, v.database, Eigen::Vector2d(v.x_m, v.y_m), v.heading_rad,
-                        v.speed_m_s});
+    traffic_.push_back(
+        {v.name, v.hull, v.database, Eigen::Vector2d(v.x_m, v.y_m), v.heading_rad, v.speed_m_s});
   reset();
 }
 
@@ -92,7 +92,8 @@ void DriveSim::reset() {
 
 void DriveSim::step(int n) {
   for (int k = 0; k < n; ++k) sw_->step();  // the helm stage around the step, as in seaway run
-  for (auto& [key, e] : rao_) (void)rao_for(e.hull, e.database);  // a linear model that arrived blends in now
+  for (auto& [key, e] : rao_)
+    (void)rao_for(e.hull, e.database);  // a linear model that arrived blends in now
 }
 
 double DriveSim::time() const { return sw_->world().time(); }
@@ -119,7 +120,8 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   // what occupies the sea now: physics vessels and traffic, as circles (centre, radius)
   std::vector<std::pair<Eigen::Vector2d, double>> taken;
   for (std::size_t i = 0; i < vessels_.size(); ++i)
-    taken.push_back({sw_->world().state(int(i)).pose.p_WB.head<2>(), plan_radius(*vessels_[i].hull)});
+    taken.push_back(
+        {sw_->world().state(int(i)).pose.p_WB.head<2>(), plan_radius(*vessels_[i].hull)});
   for (const HullPose& p : traffic_poses()) taken.push_back({p.p_WH.head<2>(), 0.0});
   for (std::size_t i = 0; i < traffic_.size(); ++i)
     taken[vessels_.size() + i].second = plan_radius(*traffic_[i].hull);
@@ -280,8 +282,8 @@ RaoModel DriveSim::ghost_model() const {
 
 std::optional<buoyancy::RaoMotion> DriveSim::rao_motion(
     const std::shared_ptr<const buoyancy::Hull>& h,
-    const std::shared_ptr<const hydro::Database>& db, const Eigen::Vector2d& xy,
-    double heading_rad, double speed_m_s, double t) const {
+    const std::shared_ptr<const hydro::Database>& db, const Eigen::Vector2d& xy, double heading_rad,
+    double speed_m_s, double t) const {
   const RaoShip* r = rao_for(h, db);
   if (!r) return std::nullopt;
   buoyancy::RaoMotion m = r->motion(xy, heading_rad, speed_m_s, t);

@@ -20,14 +20,14 @@
 
 #include "apps/vessel_art.h"
 #include "buoyancy/hull.h"
+#include "engine/world.h"
+#include "ocean/sea_state.h"
+#include "ocean/wave_field.h"
 #include "sim/helm.h"
 #include "sim/manoeuvres.h"
 #include "sim/scenario.h"
 #include "sim/scenario_world.h"
 #include "sim/schedule.h"
-#include "engine/world.h"
-#include "ocean/sea_state.h"
-#include "ocean/wave_field.h"
 
 namespace seaway::apps {
 

@@ -8,9 +8,9 @@
 
 #include "apps/vessel_art.h"
 #include "core/error.h"
+#include "ocean/constants.h"
 #include "sim/recorder.h"
 #include "sim/runner.h"
-#include "ocean/constants.h"
 
 namespace seaway::apps {
 
@@ -148,7 +148,8 @@ std::unique_ptr<NetOut> NetOut::from_args(const ArgParser& a, const sim::Scenari
     for (const auto& v : s.traffic) {
       auto t = std::make_unique<Traffic>();
       t->spec = &v;
-      t->rao = std::make_unique<RaoShip>(*v.hull, nullptr, s.sea.density_kg_m3, 9.81);  // closed form
+      t->rao =
+          std::make_unique<RaoShip>(*v.hull, nullptr, s.sea.density_kg_m3, 9.81);  // closed form
       t->rao->bind(*o->field_);
       o->traffic_.push_back(std::move(t));
     }

@@ -11,12 +11,12 @@
 
 #include "apps/cli.h"
 #include "buoyancy/panel_forces.h"
-#include "sim/scenario.h"
 #include "engine/world.h"
 #include "net/dis_sender.h"
 #include "net/geodesy.h"
 #include "net/nmea.h"
 #include "net/udp_socket.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 

@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
+#include "sim/runner.h"
 
 namespace seaway::apps {
 

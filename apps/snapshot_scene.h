@@ -17,12 +17,12 @@
 
 #include "apps/vessel_art.h"
 #include "buoyancy/hull.h"
-#include "sim/scenario.h"
 #include "ocean/wave_field.h"
 #include "render/cameras.h"
 #include "render/ocean_view.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 

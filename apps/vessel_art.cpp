@@ -10,10 +10,10 @@
 #include "config/scenario_json.h"
 #include "config/sea_state_json.h"
 #include "core/error.h"
-#include "sim/runner.h"
 #include "hydro/linear_model.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
+#include "sim/runner.h"
 
 namespace seaway::apps {
 
@@ -41,9 +41,8 @@ double length_scale(const buoyancy::Hull& h) {
 }  // namespace
 
 sim::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
-                                   double heading_deg) {
-  sim::Scenario s =
-      config::load_scenario(name_or_path.empty() ? kDefaultScenario : name_or_path);
+                                double heading_deg) {
+  sim::Scenario s = config::load_scenario(name_or_path.empty() ? kDefaultScenario : name_or_path);
   if (!sea_file.empty()) s.sea = config::load_sea_state_file(sea_file);
   if (std::isfinite(heading_deg)) s.vessels.front().heading_rad = ocean::deg_to_rad(heading_deg);
   return s;

@@ -21,12 +21,12 @@
 #include "buoyancy/hull.h"
 #include "buoyancy/rao_table.h"
 #include "buoyancy/rao_vessel.h"
-#include "sim/scenario.h"
 #include "hydro/linear_model.h"
 #include "ocean/wave_field.h"
 #include "render/cameras.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "sim/scenario.h"
 
 namespace seaway::apps {
 
@@ -37,7 +37,7 @@ inline constexpr const char* kDefaultScenario = "default_drive";
 /// sea_file (non-empty) replaces its sea; a finite heading_deg replaces the first physics
 /// vessel's initial heading (compass degrees).
 sim::Scenario load_app_scenario(const std::string& name_or_path, const std::string& sea_file,
-                                   double heading_deg = NAN);
+                                double heading_deg = NAN);
 
 /// A pose for drawing: the hull frame H (origin on the keel amidships) in the world.
 struct HullPose {

@@ -21,10 +21,10 @@
 #include "config/hull_json.h"
 #include "config/hydrodb/loader.h"
 #include "core/thread_pool.h"
-#include "sim/runner.h"
-#include "sim/scenario.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
 
 namespace {
 

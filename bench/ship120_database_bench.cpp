@@ -13,9 +13,9 @@
 #include "buoyancy/hull.h"
 #include "config/hull_json.h"
 #include "config/hydrodb/loader.h"
-#include "sim/runner.h"
 #include "engine/world.h"
 #include "ocean/sea_state.h"
+#include "sim/runner.h"
 
 namespace {
 

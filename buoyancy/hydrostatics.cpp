@@ -73,8 +73,8 @@ double displaced_volume(const TriMesh& mesh_H, const FloatingAttitude& att) {
   return integrate<false>(mesh_H, attitude_pose(att), V3::Zero()).vol;
 }
 
-Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att, double rho, double g,
-                                  double mass_kg, const V3& cg_H) {
+Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att, double rho,
+                                  double g, double mass_kg, const V3& cg_H) {
   Hydrostatics h;
   h.attitude = att;
   h.rho_kg_m3 = rho;
@@ -125,7 +125,8 @@ Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude&
 }
 
 Equilibrium solve_equilibrium(const TriMesh& mesh_H, double mass_kg, const V3& cg_H, double rho,
-                              double g, const EquilibriumOptions& opts, const FloatingAttitude& att0) {
+                              double g, const EquilibriumOptions& opts,
+                              const FloatingAttitude& att0) {
   SEAWAY_CHECK(mass_kg > 0.0 && rho > 0.0 && g > 0.0, "equilibrium inputs");
   const VolumeProps vp = volume_props(mesh_H);
   const double V = mass_kg / rho;

@@ -63,8 +63,9 @@ struct Hydrostatics {
 };
 
 /// Table at a given attitude. mass_kg and cg_H (hull frame) enter the moment and GM.
-Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att, double rho_kg_m3,
-                                  double g_m_s2, double mass_kg, const Eigen::Vector3d& cg_H);
+Hydrostatics compute_hydrostatics(const TriMesh& mesh_H, const FloatingAttitude& att,
+                                  double rho_kg_m3, double g_m_s2, double mass_kg,
+                                  const Eigen::Vector3d& cg_H);
 
 /// Displaced volume only (fast path for draft searches).
 double displaced_volume(const TriMesh& mesh_H, const FloatingAttitude& att);

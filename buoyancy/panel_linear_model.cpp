@@ -19,7 +19,8 @@ Eigen::Matrix<double, 6, 1> stack(const Wrench& w) {
 
 }  // namespace
 
-PanelLinearModel::PanelLinearModel(const Hull& hull, double speed, const PanelLinearModelOptions& opts)
+PanelLinearModel::PanelLinearModel(const Hull& hull, double speed,
+                                   const PanelLinearModelOptions& opts)
     : hull_(hull), opts_(opts), U_(speed) {
   rho_ = opts.density_kg_m3 > 0.0 ? opts.density_kg_m3 : hull.water_density_kg_m3;
   const Equilibrium e =

@@ -11,10 +11,10 @@
 #include "config/sea_state_json.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "ocean/constants.h"
 #include "sim/linear_metrics.h"
 #include "sim/metrics.h"
 #include "sim/recorder.h"
-#include "ocean/constants.h"
 
 namespace seaway::config {
 

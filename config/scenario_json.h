@@ -18,11 +18,11 @@ namespace seaway::config {
 /// (VesselSpec::database, config::shared_hydrodynamics) after the rest has been checked, so a
 /// World built from the scenario has the same physics whoever builds it.
 sim::Scenario read_scenario(const nlohmann::json& j, const std::string& file,
-                               const std::filesystem::path& base_dir,
-                               Hydrodynamics hydrodynamics = Hydrodynamics::kResolve);
+                            const std::filesystem::path& base_dir,
+                            Hydrodynamics hydrodynamics = Hydrodynamics::kResolve);
 /// Reads a scenario file: a bundled name ("box_barge_waves" → assets/scenarios/…json, or when
 /// not there assets/scenarios/regress/…json, e.g. "ship120_turning_circle"), or a path.
 sim::Scenario load_scenario(const std::string& name_or_path,
-                               Hydrodynamics hydrodynamics = Hydrodynamics::kResolve);
+                            Hydrodynamics hydrodynamics = Hydrodynamics::kResolve);
 
 }  // namespace seaway::config

@@ -31,8 +31,7 @@ struct VesselModel;
 
 /// An extra wrench on a vessel (world axes, about G), e.g. a towing carriage's springs. Called
 /// from the vessel's force stage, so on a pool thread when the world runs on a pool.
-using ExternalWrench =
-    std::function<Wrench(double t, const Pose&, const Twist&)>;
+using ExternalWrench = std::function<Wrench(double t, const Pose&, const Twist&)>;
 
 /// What an element sees of its vessel in one substep (read only; the vessel's kinematics at
 /// the start of the substep and the outputs of the stages before the force elements).
@@ -41,8 +40,8 @@ struct ForceInput {
   double dt = 0.0;  ///< substep [s]
   const ocean::WaveField* field = nullptr;
   const VesselModel* vessel = nullptr;
-  Pose pose;                            ///< G in the world
-  Twist twist;                          ///< world axes
+  Pose pose;                                      ///< G in the world
+  Twist twist;                                    ///< world axes
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  ///< velocity of G, body axes [m/s]
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< angular velocity, body axes [rad/s]
   /// Stage integrate_panels: the pressure integral over the submerged pieces and (when the

@@ -14,7 +14,6 @@
 namespace seaway::engine {
 namespace {
 
-
 hydro::InterpolationOptions hold_speed() {
   hydro::InterpolationOptions o;
   o.hold_speed = true;
@@ -245,8 +244,7 @@ Eigen::Matrix<std::complex<double>, 6, 6> RadiationElement::memory_response(doub
 ManoeuvringElement::ManoeuvringElement(const hydro::Database& db, double U, const Matrix6d& total)
     : U_(U), residual_(hydro::manoeuvring_residual(db, clamp_speed(db, U), U, total)) {}
 
-void ManoeuvringElement::add_wrench(const ForceInput& in, ElementState*,
-                                    BodyWrench& acc) const {
+void ManoeuvringElement::add_wrench(const ForceInput& in, ElementState*, BodyWrench& acc) const {
   Vector6d nu;
   nu << in.v_B, in.w_B;
   nu(0) -= U_;

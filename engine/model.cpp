@@ -5,8 +5,8 @@
 namespace seaway::engine {
 
 VesselModel::VesselModel(const buoyancy::Hull& h, ActuatorSpecs a, std::string n,
-                     const WorldOptions& opts, std::shared_ptr<const hydro::Database> db,
-                     ElementList list)
+                         const WorldOptions& opts, std::shared_ptr<const hydro::Database> db,
+                         ElementList list)
     : database(std::move(db)),
       name(std::move(n)),
       hull(&h),

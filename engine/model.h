@@ -58,8 +58,8 @@ struct VesselModel {
   /// flow only (PanelModel::steady_pressure_drag; in full with opts.database_pressure_drag).
   /// The actuators are copied; the hull must outlive the model.
   VesselModel(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
-            const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
-            ElementList elements);
+              const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
+              ElementList elements);
   std::shared_ptr<const hydro::Database> database;  ///< nullptr: constant estimates
   std::string name;
   const buoyancy::Hull* hull = nullptr;  ///< must outlive the model

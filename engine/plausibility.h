@@ -13,7 +13,6 @@
 
 namespace seaway::engine {
 
-
 /// Loose bounds that no physical motion of this hull in this sea reaches; a state beyond them
 /// is a numerical blow-up.
 struct PlausibilityBounds {

@@ -27,19 +27,21 @@ ElementList standard_elements(const buoyancy::Hull& h, const ActuatorSpecs& actu
     if (has_scattered_excitation(*database))
       e.push_back(std::make_shared<DiffractionElement>(database, speed_m_s));
     if (!h.manoeuvring_damping.isZero())
-      e.push_back(std::make_shared<ManoeuvringElement>(*database, speed_m_s, h.manoeuvring_damping));
+      e.push_back(
+          std::make_shared<ManoeuvringElement>(*database, speed_m_s, h.manoeuvring_damping));
   }
   for (const auto& x : opts.extra_elements) e.push_back(x);
   return e;
 }
 
 VesselModel make_vessel_model(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
-                          const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
-                          double speed_m_s, ElementList extra) {
+                              const WorldOptions& opts,
+                              std::shared_ptr<const hydro::Database> database, double speed_m_s,
+                              ElementList extra) {
   ElementList e = standard_elements(hull, actuators, opts, database, speed_m_s);
   for (auto& x : extra) e.push_back(std::move(x));
   return VesselModel(hull, std::move(actuators), std::move(name), opts, std::move(database),
-                   std::move(e));
+                     std::move(e));
 }
 
 }  // namespace seaway::engine

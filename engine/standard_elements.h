@@ -25,7 +25,8 @@ ElementList standard_elements(const buoyancy::Hull& hull, const ActuatorSpecs& a
 
 /// A vessel's model with the standard elements and `extra` after them.
 VesselModel make_vessel_model(const buoyancy::Hull& hull, ActuatorSpecs actuators, std::string name,
-                          const WorldOptions& opts, std::shared_ptr<const hydro::Database> database,
-                          double speed_m_s, ElementList extra = {});
+                              const WorldOptions& opts,
+                              std::shared_ptr<const hydro::Database> database, double speed_m_s,
+                              ElementList extra = {});
 
 }  // namespace seaway::engine

@@ -59,7 +59,8 @@ std::string element_summary(const VesselModel& vm, const VesselData& v) {
 
 void StepProfile::add_element(const char* name, double seconds) {
   for (int k = 0; k < element_count; ++k) {
-    if (elements[std::size_t(k)].name == name || std::strcmp(elements[std::size_t(k)].name, name) == 0) {
+    if (elements[std::size_t(k)].name == name ||
+        std::strcmp(elements[std::size_t(k)].name, name) == 0) {
       elements[std::size_t(k)].seconds += seconds;
       return;
     }
@@ -120,8 +121,7 @@ VesselData::VesselData(const VesselModel& m)
 Data::Data() : bullet_(std::make_unique<Bullet>()) {}
 Data::~Data() = default;
 
-void Data::add_vessel(const Model& m, std::size_t i, const Pose& pose,
-                      const Twist& twist) {
+void Data::add_vessel(const Model& m, std::size_t i, const Pose& pose, const Twist& twist) {
   SEAWAY_CHECK(i == vessels_.size() && i < m.vessels.size(), "vessels bound in model order");
   const VesselModel& vm = *m.vessels[i];
   auto v = std::make_unique<VesselData>(vm);
@@ -259,8 +259,7 @@ void integrate_panels(const Model& m, VesselData& v, std::size_t i) {
   ForceInput& in = v.input;
   // one pass for every element that reads the pieces (buoyancy::integrate_pieces)
   const buoyancy::PieceIntegrals& p = buoyancy::integrate_pieces(
-      vm.panels, v.panel_state, m.field->options().density_kg_m3, in.pose, in.twist,
-      vm.panel_drag);
+      vm.panels, v.panel_state, m.field->options().density_kg_m3, in.pose, in.twist, vm.panel_drag);
   in.panels = &p;
   v.last.wetted_area_m2 = p.pressure.wetted_area_m2;
   v.last.submerged_volume_m3 = p.pressure.submerged_volume_m3;

@@ -49,9 +49,9 @@ struct VesselTelemetry {
   Pose pose;    ///< G in the world
   Twist twist;  ///< world axes
   Controls controls;
-  double eta_at_cg_m = 0.0;           ///< wave elevation under G [m]
-  double wetted_area_m2 = 0.0;        ///< of the submerged pieces (last substep)
-  double submerged_volume_m3 = 0.0;   ///< below the piecewise-linear surface (last substep)
+  double eta_at_cg_m = 0.0;          ///< wave elevation under G [m]
+  double wetted_area_m2 = 0.0;       ///< of the submerged pieces (last substep)
+  double submerged_volume_m3 = 0.0;  ///< below the piecewise-linear surface (last substep)
 };
 
 /// Wall time of the stages of one step, summed over vessels for stages 1–6 [s] (as Box2D's
@@ -109,7 +109,7 @@ struct VesselData {
   Controls controls;
   ExternalWrench external;
   VesselTelemetry last;  ///< telemetry of the last substep
-  ForceInput input;  ///< the kinematics and stage outputs the last substep's elements saw
+  ForceInput input;      ///< the kinematics and stage outputs the last substep's elements saw
   std::vector<std::unique_ptr<ElementState>> element_state;   ///< one per element (or null)
   std::vector<BodyWrench> element_wrench;                     ///< last substep's, per element
   std::vector<double> element_s;                              ///< last substep's time, per element
@@ -147,8 +147,7 @@ class Data {
 
   /// Binds the data to vessel i of the model (i == vessel_count()): allocates its state, its
   /// elements' states and its Bullet body at pose, moving with twist.
-  void add_vessel(const Model& m, std::size_t i, const Pose& pose,
-                  const Twist& twist);
+  void add_vessel(const Model& m, std::size_t i, const Pose& pose, const Twist& twist);
   /// The model's wave field changed: rebinds every vessel's panel state and element states.
   void bind_wave_field(const Model& m);
   /// Current pose and twist of vessel i (from the rigid body).

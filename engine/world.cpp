@@ -21,13 +21,13 @@ World::World(std::shared_ptr<const ocean::WaveField> field, const WorldOptions& 
 
 World::~World() = default;
 
-int World::add_vessel(const VesselDesign& vessel, const std::string& name,
-                      const Pose& pose, const Twist& twist) {
+int World::add_vessel(const VesselDesign& vessel, const std::string& name, const Pose& pose,
+                      const Twist& twist) {
   return add_vessel(vessel.hull, vessel.actuators, vessel.database, name, pose, twist);
 }
 
-int World::add_vessel(const buoyancy::Hull& hull, const std::string& name,
-                      const Pose& pose, const Twist& twist) {
+int World::add_vessel(const buoyancy::Hull& hull, const std::string& name, const Pose& pose,
+                      const Twist& twist) {
   return add_vessel(hull, ActuatorSpecs{}, nullptr, name, pose, twist);
 }
 

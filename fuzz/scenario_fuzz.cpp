@@ -7,8 +7,8 @@
 #include "config/json_reader.h"
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "sim/scenario.h"
 #include "fuzz/fuzz_support.h"
+#include "sim/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

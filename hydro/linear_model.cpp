@@ -31,7 +31,8 @@ buoyancy::Hull panel_hull(const buoyancy::Hull& hull, const Database* db) {
 
 // ... and the per-panel pressure drag on the steady forward flow only (the time domain's
 // PanelModel::steady_pressure_drag for such a hull)
-buoyancy::PanelLinearModelOptions panel_options(buoyancy::PanelLinearModelOptions o, const Database* db) {
+buoyancy::PanelLinearModelOptions panel_options(buoyancy::PanelLinearModelOptions o,
+                                                const Database* db) {
   if (db) o.steady_pressure_drag = true;
   return o;
 }

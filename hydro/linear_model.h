@@ -13,9 +13,9 @@
 // encounter frequency and speed) and F_sc(ω, β, U) from the database, plus the database's own
 // equivalent viscous damping when it has one, as one value at the roll natural frequency
 // (hydro::equivalent_viscous_damping), exactly as the time domain applies it. Without a database
-// (Method::kConstantEstimate) it is buoyancy::PanelLinearModel. Phases are leads over the wave elevation
-// at G; axes world-aligned with the hull along +x. Valid for small motions; forward speed through
-// the database's speed axis.
+// (Method::kConstantEstimate) it is buoyancy::PanelLinearModel. Phases are leads over the wave
+// elevation at G; axes world-aligned with the hull along +x. Valid for small motions; forward speed
+// through the database's speed axis.
 #include <memory>
 #include <optional>
 

@@ -31,8 +31,7 @@ SenderCounts DisSender::total() const {
   return s;
 }
 
-Kinematics DisSender::truth(const Pose& pose, const Twist& tw,
-                            const Eigen::Vector3d& a_W) const {
+Kinematics DisSender::truth(const Pose& pose, const Twist& tw, const Eigen::Vector3d& a_W) const {
   Kinematics k;
   k.p_E = frame_.to_ecef(pose.p_WB);
   k.R_ED = frame_.R_ED(pose.R_WB);

@@ -70,8 +70,7 @@ class DisSender {
   std::function<void(const SentRecord&)> on_sent;
 
   /// The kinematics of a body in DIS's frames (ECEF; entity axes).
-  Kinematics truth(const Pose& pose, const Twist& twist,
-                   const Eigen::Vector3d& a_W) const;
+  Kinematics truth(const Pose& pose, const Twist& twist, const Eigen::Vector3d& a_W) const;
 
  private:
   struct Entity {

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "sim/scenario.h"
 #include "engine/world.h"
 #include "ocean/angles.h"
+#include "sim/scenario.h"
 
 namespace seaway::sim {
 

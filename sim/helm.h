@@ -29,8 +29,8 @@ class Helm {
   Helm() = default;
   /// initial: the vessel's controls before any command; heading_rad: its compass heading at
   /// the start [rad].
-  Helm(const engine::Controls& initial, std::vector<ControlCommand> schedule, const Manoeuvre& manoeuvre,
-       double heading_rad);
+  Helm(const engine::Controls& initial, std::vector<ControlCommand> schedule,
+       const Manoeuvre& manoeuvre, double heading_rad);
   /// The controls at the start time t0 (the schedule's commands due by then applied, no
   /// pilot): what World::set_controls_settled() takes for a vessel already under way.
   const engine::Controls& settle(double t0_s);

@@ -5,11 +5,11 @@
 #include <array>
 #include <cmath>
 
+#include "hydro/linear_model.h"
+#include "ocean/constants.h"
 #include "sim/linear_metrics.h"
 #include "sim/recorder.h"
 #include "sim/restraint.h"
-#include "hydro/linear_model.h"
-#include "ocean/constants.h"
 
 namespace seaway::sim {
 namespace {

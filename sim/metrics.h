@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/manoeuvres.h"
-#include "sim/scenario.h"
 #include "engine/world.h"
 #include "ocean/wave_field.h"
+#include "sim/manoeuvres.h"
+#include "sim/scenario.h"
 
 namespace seaway::sim {
 

@@ -46,8 +46,8 @@ engine::ExternalWrench restraint_wrench(const Restraint& rs, const Carriage& c) 
   };
 }
 
-double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose,
-                            double speed_m_s, const ocean::WaveFieldOptions& fo) {
+double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose, double speed_m_s,
+                            const ocean::WaveFieldOptions& fo) {
   if (speed_m_s == 0.0) return 0.0;
   const buoyancy::PanelModel pm(hull);
   buoyancy::PanelState ps(pm);

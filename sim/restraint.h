@@ -50,8 +50,8 @@ engine::ExternalWrench restraint_wrench(const Restraint& r, const Carriage& c);
 /// The calm-water force opposing steady motion at speed_m_s along the hull's x axis, for the
 /// hull at pose (G in the world; panel pressure, drag and hull damping, no waves): the tow
 /// force that keeps a carriage's surge spring unloaded [N]. Zero at rest.
-double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose,
-                            double speed_m_s, const ocean::WaveFieldOptions& field_options);
+double calm_water_tow_force(const buoyancy::Hull& hull, const Pose& pose, double speed_m_s,
+                            const ocean::WaveFieldOptions& field_options);
 
 /// The yaw stiffness a restraint adds for a hull with a hydrodynamic database at speed_m_s
 /// [N m/rad] (0 without a database or at U = 0): the radiation's destabilising yaw moment at

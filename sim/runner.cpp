@@ -13,6 +13,9 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
+#include "engine/state_hash.h"
+#include "hydro/linear_model.h"
+#include "ocean/angles.h"
 #include "sim/energy.h"
 #include "sim/helm.h"
 #include "sim/linear_metrics.h"
@@ -20,10 +23,7 @@
 #include "sim/metrics.h"
 #include "sim/recorder.h"
 #include "sim/restraint.h"
-#include "engine/state_hash.h"
 #include "sim/towing_tank.h"
-#include "hydro/linear_model.h"
-#include "ocean/angles.h"
 
 namespace seaway::sim {
 

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/world.h"
 #include "sim/golden.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 #include "sim/scenario_world.h"
-#include "engine/world.h"
 
 namespace seaway::sim {
 
@@ -70,7 +70,6 @@ struct RunOptions {
 };
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opts = {});
-
 
 /// The summary document as JSON text (also written to outputs.summary).
 std::string summary_json(const Scenario& s, const RunResult& r);

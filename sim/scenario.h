@@ -13,9 +13,9 @@
 
 #include "buoyancy/hull.h"
 #include "engine/actuator_specs.h"
-#include "sim/schedule.h"
 #include "hydro/database.h"
 #include "ocean/sea_state.h"
+#include "sim/schedule.h"
 
 namespace seaway::sim {
 
@@ -50,7 +50,7 @@ struct VesselSpec {
   std::string name;
   MotionModel model = MotionModel::kPhysics;
   std::shared_ptr<const buoyancy::Hull> hull;
-  engine::ActuatorSpecs actuators;      ///< the hull file's propellers and rudders (none: empty)
+  engine::ActuatorSpecs actuators;  ///< the hull file's propellers and rudders (none: empty)
   /// The hull's hydrodynamic database, resolved by the scenario reader (config/); nullptr:
   /// none (the hull's constant estimates). Every World built from this spec uses it.
   std::shared_ptr<const hydro::Database> database;
@@ -70,7 +70,7 @@ struct VesselSpec {
   /// --dis-id flag's numbering (docs/interop.md).
   std::vector<int> dis_entity_id;
   std::shared_ptr<const buoyancy::Hull> unloaded_hull;  ///< null without a load
-  engine::Controls controls;                                    ///< initial controls
+  engine::Controls controls;                            ///< initial controls
   std::vector<ControlCommand> schedule;  ///< incl. the commands a manoeuvre expands into
   Manoeuvre manoeuvre;
   RestraintSpec restraint;

@@ -7,9 +7,9 @@
 
 #include "buoyancy/hydrostatics.h"
 #include "core/error.h"
+#include "ocean/angles.h"
 #include "ocean/constants.h"
 #include "sim/restraint.h"
-#include "ocean/angles.h"
 
 namespace seaway::sim {
 

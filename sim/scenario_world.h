@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "buoyancy/panel_forces.h"
-#include "sim/helm.h"
-#include "sim/scenario.h"
 #include "engine/world.h"
 #include "ocean/wave_field.h"
+#include "sim/helm.h"
+#include "sim/scenario.h"
 
 namespace seaway {
 class ThreadPool;

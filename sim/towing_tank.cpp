@@ -7,10 +7,10 @@
 #include "buoyancy/hydrostatics.h"
 #include "buoyancy/panel_forces.h"
 #include "core/error.h"
-#include "sim/harmonic_fit.h"
-#include "sim/scenario_world.h"
 #include "ocean/angles.h"
 #include "ocean/dispersion.h"
+#include "sim/harmonic_fit.h"
+#include "sim/scenario_world.h"
 
 namespace seaway::sim {
 

@@ -14,10 +14,10 @@
 
 #include "buoyancy/hull.h"
 #include "engine/actuator_specs.h"
-#include "sim/restraint.h"
-#include "sim/scenario.h"
 #include "engine/vessel_design.h"
 #include "hydro/database.h"
+#include "sim/restraint.h"
+#include "sim/scenario.h"
 
 namespace seaway::sim {
 
@@ -68,8 +68,8 @@ Restraint towing_restraint(const buoyancy::Hull& hull, double omega_e_rad_s,
 /// in the case's regular wave ramped in over ramp_periods, with η = A cos ω_e t at G's
 /// position on the carriage.
 struct TowingSetup {
-  Scenario scenario;                               ///< one vessel, restrained
-  std::shared_ptr<const ocean::WaveField> field;   ///< the one regular wave
+  Scenario scenario;                              ///< one vessel, restrained
+  std::shared_ptr<const ocean::WaveField> field;  ///< the one regular wave
   double omega_e_rad_s = 0.0, amplitude_m = 0.0, k_rad_m = 0.0;
 };
 /// Throws seaway::Error on ω_e ≤ 0 (the ship outruns the waves).

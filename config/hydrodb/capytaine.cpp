@@ -221,8 +221,8 @@ hydro::Database read_capytaine(const std::filesystem::path& path) {
         nc.fail(name, "wave_direction dimension differs");
       const auto io = dof_order(nc, "influenced_dof", d[ix.pos.at("influenced_dof")].second);
       const std::vector<double> x = nc.values(v, name, total);
-      std::vector<std::vector<Vector6c>> t(
-          be.size(), std::vector<Vector6c>(om.size(), Vector6c::Zero()));
+      std::vector<std::vector<Vector6c>> t(be.size(),
+                                           std::vector<Vector6c>(om.size(), Vector6c::Zero()));
       for (std::size_t h = 0; h < be.size(); ++h)
         for (std::size_t k = 0; k < om.size(); ++k)
           for (std::size_t c = 0; c < 6; ++c) {

@@ -50,6 +50,6 @@ hydro::Database hulme_hemisphere(const std::filesystem::path& heave_csv,
 
 /// Exact Froude–Krylov force per unit amplitude on the hemisphere (surge, heave) at k, β.
 Vector6c hemisphere_froude_krylov(double radius_m, double k_rad_m, double beta_rad,
-                                         double density_kg_m3, double gravity_m_s2);
+                                  double density_kg_m3, double gravity_m_s2);
 
 }  // namespace seaway::config

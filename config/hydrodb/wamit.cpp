@@ -235,9 +235,7 @@ hydro::Database parse_wamit(const WamitTexts& t, const WamitOptions& o) {
   const Matrix6d& a_lo = sd.added_mass.front();
   std::vector<Matrix6d> sp;
   for (const auto& [per, m] : special) sp.push_back(to_mat(m));
-  auto closer_to_hi = [&](const Matrix6d& a) {
-    return (a - a_hi).norm() <= (a - a_lo).norm();
-  };
+  auto closer_to_hi = [&](const Matrix6d& a) { return (a - a_hi).norm() <= (a - a_lo).norm(); };
   if (sp.size() == 2) {
     const bool first_hi = (sp[0] - a_hi).norm() + (sp[1] - a_lo).norm() <=
                           (sp[1] - a_hi).norm() + (sp[0] - a_lo).norm();

@@ -13,8 +13,8 @@
 #include "config/hull_json.h"
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "sim/runner.h"
 #include "ocean/angles.h"
+#include "sim/runner.h"
 
 namespace seaway::apps {
 namespace {

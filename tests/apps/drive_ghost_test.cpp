@@ -18,8 +18,8 @@
 
 #include "apps/drive_sim.h"
 #include "config/scenario_json.h"
-#include "sim/runner.h"
 #include "ocean/angles.h"
+#include "sim/runner.h"
 
 namespace seaway::apps {
 namespace {

@@ -4,8 +4,8 @@
 // and heading stay put. Checked: the ghost's motion is the superposition Σ Re{X_i a_i e^{−iψ_i}}
 // of its responder's responses at the speed and heading asked for; after a turn or a speed change
 // it is exactly what a fresh ghost gives there (the cache follows); within the cache's tolerance
-// (0.05°, 0.01 m/s) it keeps the cached responses. Wigley III on strip theory (its database with the
-// vessel design, as the CLI reads it) in a short-crested sea.
+// (0.05°, 0.01 m/s) it keeps the cached responses. Wigley III on strip theory (its database with
+// the vessel design, as the CLI reads it) in a short-crested sea.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,9 +45,8 @@ TEST(GhostResponder, MotionIsTheSuperpositionAndTheCacheFollowsTurnsAndSpeed) {
   auto expected = [&](double heading, double U) {
     buoyancy::RaoMotion m;
     for (const auto& c : field.components()) {
-      const Vector6c X =
-          r.response(U, buoyancy::encounter_angle(heading, c.direction_rad), c.omega_rad_s,
-                     std::hypot(c.kx(), c.ky()));
+      const Vector6c X = r.response(U, buoyancy::encounter_angle(heading, c.direction_rad),
+                                    c.omega_rad_s, std::hypot(c.kx(), c.ky()));
       const std::complex<double> e = buoyancy::wave_factor(c, xy.x(), xy.y(), t);
       for (int d : {2, 3, 4}) m.x[d] += (X[d] * e).real();
     }

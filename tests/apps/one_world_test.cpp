@@ -8,7 +8,6 @@
 //    towing tank — gives a hull with a database its radiation and diffraction elements, and
 //    reading a hull or a scenario resolves the database into the design (no global hook).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>

@@ -16,10 +16,10 @@
 #include "buoyancy/mesh_io.h"
 #include "config/scenario_json.h"
 #include "core/error.h"
-#include "sim/runner.h"
 #include "ocean/angles.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "sim/runner.h"
 #include "tests/render/render_fixture.h"
 #include "tests/support/csv.h"
 

@@ -7,12 +7,12 @@
 
 #include <fstream>
 
+#include "config/hull_json.h"
 #include "config/hydrodb/cache.h"
 #include "config/hydrodb/loader.h"
 #include "core/atomic_file.h"
 #include "hydro/strip_theory.h"
 #include "tests/support/scratch.h"
-#include "config/hull_json.h"
 
 namespace seaway::config {
 namespace {

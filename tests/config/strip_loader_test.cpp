@@ -8,11 +8,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "config/hull_json.h"
 #include "config/hydrodb/loader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "tests/support/scratch.h"
-#include "config/hull_json.h"
 
 namespace seaway::config {
 namespace {

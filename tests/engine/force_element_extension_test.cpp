@@ -16,8 +16,8 @@
 
 #include "buoyancy/hydrostatics.h"
 #include "config/hull_json.h"
-#include "sim/recorder.h"
 #include "engine/world.h"
+#include "sim/recorder.h"
 
 namespace seaway::engine {
 namespace {
@@ -84,7 +84,8 @@ TEST(ForceElementExtension, AToyElementShowsUpEverywhereByItself) {
   // the profile has a row for it
   bool in_profile = false;
   for (int k = 0; k < w.profile().element_count; ++k)
-    in_profile = in_profile || std::string(w.profile().elements[std::size_t(k)].name) == "toy_thrust";
+    in_profile =
+        in_profile || std::string(w.profile().elements[std::size_t(k)].name) == "toy_thrust";
   EXPECT_TRUE(in_profile);
 
   // the recording has its column group, with its force

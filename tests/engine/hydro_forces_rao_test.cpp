@@ -6,7 +6,8 @@
 //   |ξ₃/a| = |X₃| / |C₃₃ − ω²(m + A₃₃) + iωB₃₃|,  |X₃| = √(2ρg³B₃₃/ω³) (Haskind, deep water),
 // C₃₃ = ρgπa², m = ρ(2/3)πa³, A₃₃ and B₃₃ from assets/reference/hulme1982_hemisphere_heave_
 // coefficients.csv, within 3% over Ka 0.1–3 (K = ω²/g) as issue 14 asks. The database comes
-// with the vessel design (config::load_vessel), as in seaway rao. Skin friction stays on (the tank's default): its heave damping is far below B33.
+// with the vessel design (config::load_vessel), as in seaway rao. Skin friction stays on (the
+// tank's default): its heave damping is far below B33.
 #include <gtest/gtest.h>
 
 #include <cmath>

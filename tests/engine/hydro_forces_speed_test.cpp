@@ -27,12 +27,12 @@
 #include <vector>
 
 #include "buoyancy/hull.h"
+#include "config/hull_json.h"
 #include "engine/hydro_forces.h"
-#include "sim/towing_tank.h"
 #include "hydro/linear_model.h"
 #include "hydro/strip_theory.h"
 #include "ocean/dispersion.h"
-#include "config/hull_json.h"
+#include "sim/towing_tank.h"
 
 namespace seaway::engine {
 namespace {

@@ -16,7 +16,6 @@
 // about 1%; a missing A(∞) (period 3.66 s instead of 4.37 s) or a missing memory (no decay)
 // fails both by far.
 #include "engine/hydro_forces.h"
-#include "engine/standard_elements.h"
 
 #include <gtest/gtest.h>
 
@@ -29,6 +28,7 @@
 #include "config/hull_json.h"
 #include "config/hydrodb/hulme.h"
 #include "config/hydrodb/loader.h"
+#include "engine/standard_elements.h"
 #include "engine/world.h"
 
 namespace seaway::engine {

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "sim/scenario.h"
 #include "ocean/angles.h"
+#include "sim/scenario.h"
 
 namespace seaway::sim {
 namespace {

@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "sim/linear_metrics.h"
 #include "ocean/spectrum.h"
+#include "sim/linear_metrics.h"
 
 namespace seaway::sim {
 namespace {

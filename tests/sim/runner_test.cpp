@@ -14,8 +14,8 @@
 
 #include "config/scenario_json.h"
 #include "core/atomic_file.h"
-#include "sim/recorder.h"
 #include "engine/state_hash.h"
+#include "sim/recorder.h"
 #include "tests/support/scratch.h"
 
 namespace seaway::sim {
