@@ -1,0 +1,67 @@
+// The study of `seaway hydro` (apps/hydro_study.h): the database, K(t), its fit and the tables.
+#include "apps/hydro_study.h"
+
+#include <cmath>
+#include <optional>
+
+#include "config/hydrodb/loader.h"
+#include "core/error.h"
+
+namespace seaway::apps {
+
+HydroStudy run_hydro_study(const buoyancy::Hull& hull) {
+  std::optional<hydro::Database> odb = config::load_hydrodynamics(hull);
+  if (!odb)
+    throw Error(hull.source +
+                ": hydrodynamics: the hull has no database (constant estimates only); name one "
+                "with \"hydrodynamics\": {\"wamit\": ...} or {\"strip_theory\": {}}, or give --fn");
+  HydroStudy st;
+  st.db = std::move(*odb);
+  const hydro::Database& db = st.db;
+  st.length_m = hull.extent_m().x();
+  // compute everything before writing anything
+  const double U0 = db.speeds.front().speed_m_s;
+  st.first_speed_m_s = U0;
+  st.kernel = hydro::radiation_kernel(db, U0);
+  st.fit = hydro::fit_state_space(st.kernel, {}, &db, U0);
+  const hydro::StateSpaceRadiation& ss = st.fit;
+  const std::size_t ns = db.speeds.size();
+  for (std::size_t k = 0; k < db.omegas_rad_s.size(); ++k) {
+    const double w = db.omegas_rad_s[k];
+    const Matrix6d Af = ss.added_mass(w), Bf = ss.damping(w);
+    std::vector<double> rowA{w}, rowB{w};
+    for (std::size_t s = 0; s < ns; ++s)
+      for (int i = 0; i < 6; ++i) rowA.push_back(db.speeds[s].added_mass[k](i, i));
+    for (int i = 0; i < 6; ++i) rowA.push_back(Af(i, i));
+    for (std::size_t s = 0; s < ns; ++s)
+      for (int i = 0; i < 6; ++i) rowB.push_back(db.speeds[s].damping[k](i, i));
+    for (int i = 0; i < 6; ++i) rowB.push_back(Bf(i, i));
+    st.added_mass.push_back(rowA);
+    st.damping.push_back(rowB);
+  }
+  // excitation in head seas, where the database has it
+  const bool has_x =
+      !db.speeds.front().scattered.empty() && !db.speeds.front().froude_krylov.empty();
+  const bool head = !db.headings_rad.empty() && db.headings_rad.back() >= M_PI - 1e-9;
+  if (has_x && head)
+    for (double w : db.excitation_omegas_rad_s) {
+      std::vector<double> rowX{w};
+      for (std::size_t s = 0; s < ns; ++s) {
+        const auto X =
+            hydro::excitation_at(db, hydro::Excitation::kTotal, w, M_PI, db.speeds[s].speed_m_s);
+        for (int i = 0; i < 6; ++i) rowX.push_back(std::abs(X[i]));
+      }
+      st.excitation.push_back(rowX);
+    }
+  const hydro::RadiationKernel& rk = st.kernel;
+  for (std::size_t k = 0; k < rk.K.size(); ++k) {
+    const double t = k * rk.dt_s;
+    std::vector<double> row{t};
+    for (int i = 0; i < 6; ++i) row.push_back(rk.K[k](i, i));
+    for (int i = 0; i < 6; ++i) row.push_back(ss.kernel(i, i, t));
+    st.kernel_rows.push_back(row);
+  }
+  return st;
+}
+
+}  // namespace seaway::apps

@@ -1,0 +1,38 @@
+#pragma once
+// The study of `seaway hydro`: a hull's hydrodynamic database, its radiation kernel K(t) and
+// the state-space fit of K(t) at the first speed, with the tables the report writes and plots.
+// The flags are apps/cmd_hydro.cpp; the report (WAMIT files, CSVs, plots, summary) is
+// apps/hydro_report.h.
+#include <vector>
+
+#include "buoyancy/hull.h"
+#include "hydro/database.h"
+#include "hydro/radiation_kernel.h"
+#include "hydro/state_space.h"
+
+namespace seaway::apps {
+
+/// A hull's database and what is computed from it, before anything is written.
+struct HydroStudy {
+  hydro::Database db;              ///< about G, body axes
+  double length_m = 0.0;           ///< hull length L [m] (for Froude numbers)
+  double first_speed_m_s = 0.0;    ///< the speed U0 of the kernel and the fit [m/s]
+  hydro::RadiationKernel kernel;   ///< K(t) at U0
+  hydro::StateSpaceRadiation fit;  ///< the state-space fit of K(t) at U0
+  /// Rows ω_e [rad/s], the diagonal A_ii [kg, kg m^2] per speed (6 columns each), then the
+  /// fitted A_ii.
+  std::vector<std::vector<double>> added_mass;
+  /// Rows ω_e [rad/s], the diagonal B_ii [N s/m, N m s/rad] per speed, then the fitted B_ii.
+  std::vector<std::vector<double>> damping;
+  /// Rows ω [rad/s], |X_i| head seas (FK + scattered) [N/m, N m/m] per speed; empty when the
+  /// database has no excitation or no head seas.
+  std::vector<std::vector<double>> excitation;
+  /// Rows t [s], K_ii(t) [N/m, N m/rad], then the fitted K_ii(t).
+  std::vector<std::vector<double>> kernel_rows;
+};
+
+/// Loads the hull's hydrodynamic database (throws Error "<hull file>: hydrodynamics: …" when
+/// it has none) and computes the kernel, its fit and the tables.
+HydroStudy run_hydro_study(const buoyancy::Hull& hull);
+
+}  // namespace seaway::apps
