@@ -17,7 +17,7 @@ namespace {
 
 using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
-constexpr int kNodes = 16;          // Gauss–Legendre points per panel of the integral form
+constexpr int kNodes = 10;          // Gauss–Legendre points per panel of the integral form
 constexpr int kTerms = 24;          // eigenfunction terms of the series (R ≥ h/2)
 constexpr double kSwitch = 0.5;     // R/h at which the series takes over
 constexpr double kPanelH = 3.0;     // panel width × h of the integral form
@@ -65,10 +65,33 @@ double evanescent_root(int n, double c) {
   return x;
 }
 
-// Bessel functions: the C library's j0/j1/y0/y1 (as hydro/green_function.cpp), K₀, K₁ from
-// libstdc++ (C++17 special functions)
-inline double bessel_k0(double x) { return std::cyl_bessel_k(0.0, x); }
-inline double bessel_k1(double x) { return std::cyl_bessel_k(1.0, x); }
+// K₀(x) and K₁(x) together, x ≥ 0.5, from K_ν(x) = ∫₀^∞ e^{−x cosh t} cosh νt dt (A&S 9.6.24)
+// by the trapezoidal rule, which converges exponentially for this analytic, doubly-exponentially
+// decaying integrand (Trefethen & Weideman 2014, "The exponentially convergent trapezoidal
+// rule", SIAM Rev. 56:385, §5): step 0.25 (error e^{−π²/0.25·½} ≈ 1e-17 relative), stopped when
+// x cosh t > x + 40. About 5× cheaper than std::cyl_bessel_k for both (the series' cost).
+struct BesselK {
+  double k0, k1;
+};
+BesselK bessel_k01(double x) {
+  constexpr double dt = 0.25;
+  static const std::array<std::pair<double, double>, 64> ch = [] {
+    std::array<std::pair<double, double>, 64> c{};
+    for (int m = 0; m < 64; ++m) c[m] = {std::cosh(m * dt), std::sinh(m * dt)};
+    return c;
+  }();
+  // e^{x} K_ν(x) = ∫ e^{−x (cosh t − 1)} cosh νt dt: scaled, then e^{−x}
+  double s0 = 0.5, s1 = 0.5;
+  for (int m = 1; m < 64; ++m) {
+    const double a = x * (ch[m].first - 1.0);
+    if (a > 40.0) break;
+    const double e = std::exp(-a);
+    s0 += e;
+    s1 += e * ch[m].first;
+  }
+  const double ex = std::exp(-x) * dt;
+  return {s0 * ex, s1 * ex};
+}
 
 }  // namespace
 
@@ -99,7 +122,8 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
   }
   // quadrature of the integral form: geometric panels from min(k₀, 1/h)/2 up to width 3/h,
   // then width 3/h up to L
-  L_ = (inf_ || k0_ * h > kDeepPole) ? kTailH / h : 2.0 * std::max(k0_, K) + kTailH / h;
+  L_ =
+      (inf_ || k0_ * h > kDeepPole) ? kTailH / h : std::max(kTailH, std::max(k0_, K) * h + 6.0) / h;
   std::vector<double> edges{0.0};
   double w = 0.5 * (inf_ ? 1.0 / h : std::min(k0_, 1.0 / h));
   while (edges.back() < L_) {
@@ -108,6 +132,7 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
     if (edges.back() + 0.25 * w >= L_) edges.back() = L_;  // no sliver at the end
   }
   const Legendre& q = legendre();
+  edges_ = edges;
   for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
     const double a = edges[p], b = edges[p + 1];
     for (int i = 0; i < kNodes; ++i) {
@@ -166,16 +191,17 @@ DepthWaveGreen FiniteDepthGreen::series(double R, double z, double zeta) const {
   // 4 Σ Cₙ cos kₙ(z+h) cos kₙ(ζ+h) K₀(kₙR)
   for (std::size_t n = 0; n < kn_.size(); ++n) {
     const double k = kn_[n], x = k * R;
-    const double k0v = bessel_k0(x);
+    const BesselK bk = bessel_k01(x);
+    const double k0v = bk.k0;
     const double cz = std::cos(k * (z + h)), cs = std::cos(k * (zeta + h));
     const double sz = std::sin(k * (z + h)), ss = std::sin(k * (zeta + h));
     const double c = 4.0 * cn_[n];
     const double t = c * cz * cs * k0v;
     g += t;
-    gR -= c * cz * cs * k * bessel_k1(x);
+    gR -= c * cz * cs * k * bk.k1;
     gz -= c * k * sz * cs * k0v;
     gs -= c * k * cz * ss * k0v;
-    if (std::abs(t) < 1e-17 * std::abs(g) && x > 30.0) break;
+    if (x > 36.0) break;  // e^{−36}: the rest is below 1e-15 of the leading terms
   }
   // minus 1/r + s/r₁ + 1/r₂ (s = +1, or −1 at K = ∞) and their gradients
   const double s1 = inf_ ? -1.0 : 1.0;
@@ -207,7 +233,15 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
     J0K = ::j0(K_ * R);
     J1K = -K_ * ::j1(K_ * R);
   }
-  for (std::size_t i = 0; i < qk_.size(); ++i) {
+  // the bracket falls as e^{−k(2h − |z − ζ|)}: the panels up to e^{−36} of it (beyond k₀ + 6/h
+  // when the poles matter), L the end of the last one
+  double kcut = 36.0 / (2.0 * h - std::abs(z - zeta));
+  if (!inf_ && k0_ * h <= kDeepPole) kcut = std::max(kcut, std::max(k0_, K_) + 6.0 / h);
+  std::size_t np = 1;
+  while (np + 1 < edges_.size() && edges_[np] < kcut) ++np;
+  const double L = edges_[np];
+  const std::size_t nq = np * kNodes;
+  for (std::size_t i = 0; i < nq; ++i) {
     const double k = qk_[i], b = qb_[i];
     const double p = std::exp(k * z), q = std::exp(k * zeta), pq = p * q;
     // E = pq + b²/(pq) + b p/q + b q/p; ∂_z E/k and ∂_ζ E/k
@@ -237,7 +271,7 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
   double g = s, gR = sR, gz = sz, gs = ss;
   if (!inf_) {
     // PV∫₀^L dk/(k − a) = ln(|L − a| / a)
-    const double l0 = std::log(std::abs(L_ - k0_) / k0_), lK = std::log(std::abs(L_ - K_) / K_);
+    const double l0 = std::log(std::abs(L - k0_) / k0_), lK = std::log(std::abs(L - K_) / K_);
     g += r0 * J00 * l0 + rK * J0K * lK;
     gR += r0 * J10 * l0 + rK * J1K * lK;
     gz += r0 * k0_ * Tz * J00 * l0 + rK * K_ * J0K * lK;

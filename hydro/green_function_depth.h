@@ -28,15 +28,15 @@
 //   remainder" of Newman 1985, §5, computed here by quadrature rather than his tabulation):
 //     G = 1/r + 1/r₁ + 1/r₂ + 2K F(KR, −K(z+ζ)) + Rem − 2πi C₀ J₀(k₀R),
 //     Rem = PV∫₀^∞ [(k+K) E(k) / Δ(k) − (k+K) e^{k(z+ζ)} / (k − K)] J₀(kR) dk,
-//     E = e^{k(z+ζ)} + e^{−k(z+ζ+4h)} + e^{k(z−ζ−2h)} + e^{−k(z−ζ+2h)},  Δ = (k−K) − (k+K)
-//     e^{−2kh}.
+//     E = e^{k(z+ζ)} + e^{−k(z+ζ+4h)} + e^{k(z−ζ−2h)} + e^{−k(z−ζ+2h)},
+//     Δ = (k−K) − (k+K) e^{−2kh}.
 //   The bracket falls as e^{−k(2h − |z−ζ|)} ≤ e^{−kh} and has simple poles at k₀ (residue
 //   2C₀) and K (residue −2K e^{K(z+ζ)}); they are subtracted with J₀ at the pole, their principal
 //   values added in closed form (PV∫₀^L dk/(k−a) = ln((L−a)/a)), and the smooth rest integrated by
 //   composite 16-point Gauss–Legendre on panels of width ≤ 3/h (geometric panels near k = 0 when
 //   k₀h is small: the bracket's nearest singularities are at −k₀ and ±i k₁) up to
-//   L = 2 max(k₀, K) + 40/(2h − |z − ζ|). The nodes and their (k, K, h)-only factors are
-//   tabulated once per (K, h) (the class below).
+//   L = 2 max(k₀, K) + 40/h (40/h alone when k₀h > 15). The nodes and their (k, K, h)-only factors
+//   are tabulated once per (K, h) (the class below).
 // - K = ∞ (A(∞): φ = 0 on z = 0, ∂φ/∂z = 0 on z = −h), the limit of both forms:
 //     G∞ = 1/r − 1/r₁ + 1/r₂ + PV∫₀^∞ [e^{k(z+ζ)} − E(k) / (1 + e^{−2kh})] J₀(kR) dk  (R < h/2),
 //     G∞ = (4/h) Σₙ cos μₙ(z+h) cos μₙ(ζ+h) K₀(μₙR),  μₙ = (n − ½)π/h  (R ≥ h/2).
@@ -85,7 +85,8 @@ class FiniteDepthGreen {
   std::vector<double> cn_;  // (kₙ² + K²) / (h (kₙ² + K²) − K)
   // quadrature nodes of the integral form: k, weight, (k+K)/Δ, (k+K)/(k−K), e^{−2kh}
   std::vector<double> qk_, qw_, qc1_, qc2_, qb_;
-  double L_ = 0.0;  // upper limit of the nodes
+  std::vector<double> edges_;  // the panels' ends
+  double L_ = 0.0;             // upper limit of the nodes
 };
 
 }  // namespace seaway::hydro

@@ -9,14 +9,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include "buoyancy/clipping.h"
 #include "buoyancy/hydrostatics.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "hydro/green_function.h"
+#include "hydro/green_function_depth.h"
 #include "hydro/interior_lid.h"
+#include "ocean/dispersion.h"
 
 // LAPACK through LAPACKE (Debian liblapacke on OpenBLAS) for the complex LU: std::complex as
 // its complex type (the layout LAPACKE documents for C++)
@@ -110,26 +114,42 @@ Rankine rankine(const std::array<V3, 3>& v, const V3& n, const V3& x) {
   return out;
 }
 
-std::array<V3, 3> mirrored(const std::array<V3, 3>& v) {
+std::array<V3, 3> mirrored(const std::array<V3, 3>& v, double plane_z = 0.0) {
   std::array<V3, 3> m = v;
-  for (auto& p : m) p.z() = -p.z();
+  for (auto& p : m) p.z() = 2.0 * plane_z - p.z();
   return m;
 }
 
-// wave part ∫ over panel j of G_w(x; ξ) and ∇_x G_w, by the given points (weight area/npts)
-void add_wave(double K, const V3& x, const std::vector<V3>& pts, double area, cd& G,
-              Eigen::Vector3cd& dG) {
+// The wave part of G (what is beyond its Rankine parts, integrated analytically): deep water
+// (hydro/green_function.h: G − 1/r − 1/r₁, a function of R and z + ζ) or finite depth
+// (hydro/green_function_depth.h: G − 1/r − 1/r₁ − 1/r₂, of R, z and ζ). The gradient is
+// returned as (∂x, ∂y, ∂z, ∂ζ) — in deep water ∂ζ = ∂z.
+struct WaveKernel {
+  double K = 0.0;
+  const FiniteDepthGreen* depth = nullptr;  // null: deep water
+  DepthWaveGreen eval(double R, double z, double zeta) const {
+    if (depth) return depth->wave(R, z, zeta);
+    const WaveGreen g = deep_wave_green(K, R, std::min(z + zeta, 0.0));
+    return {g.G, g.dG_dR, g.dG_dz, g.dG_dz};
+  }
+};
+
+// wave part ∫ over panel j of G_w(x; ξ) and (∇_x, ∂_ζ) G_w, by the given points (weight
+// area/npts)
+void add_wave(const WaveKernel& wk, const V3& x, const std::vector<V3>& pts, double area, cd& G,
+              Eigen::Vector4cd& dG) {
   const double w = area / double(pts.size());
   for (const V3& xi : pts) {
     const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
     const double R = std::hypot(dx, dy);
-    const WaveGreen g = deep_wave_green(K, R, std::min(x.z() + xi.z(), 0.0));
+    const DepthWaveGreen g = wk.eval(R, x.z(), xi.z());
     G += w * g.G;
     if (R > 1e-12) {
-      dG.x() += w * g.dG_dR * (dx / R);
-      dG.y() += w * g.dG_dR * (dy / R);
+      dG[0] += w * g.dG_dR * (dx / R);
+      dG[1] += w * g.dG_dR * (dy / R);
     }
-    dG.z() += w * g.dG_dz;
+    dG[2] += w * g.dG_dz;
+    dG[3] += w * g.dG_dzeta;
   }
 }
 
@@ -453,6 +473,24 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   const std::size_t Nb = P.size();  // body panels; the lid's follow them in P
   if (Nb == 0)
     throw Error(where + ": panel method: no wetted panels (the hull is not in the water)");
+  // water depth: deep (≤ 0 or ∞) or a seabed at z = −h the wetted panels stay above
+  if (std::isnan(o.depth_m))
+    throw Error(where + ": panel method: depth_m: must be a number (≤ 0 or inf: deep water)");
+  const bool finite_depth = o.depth_m > 0.0 && std::isfinite(o.depth_m);
+  const double depth = finite_depth ? o.depth_m : 0.0;
+  if (finite_depth) {
+    double zmin = 0.0;
+    for (const auto& p : P)
+      for (const V3& v : p.v) zmin = std::min(zmin, v.z());
+    if (zmin < -depth * (1.0 + 1e-9)) {
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    ": panel method: depth_m: the wetted hull reaches z = %.6g m, below the "
+                    "seabed at depth %.6g m",
+                    zmin, depth);
+      throw Error(where + b);
+    }
+  }
   const bool pot = o.potential_formulation;
   // (a fully submerged body has no interior free surface and no irregular frequencies)
   const bool lid = o.lid && pot && !waterline.empty();
@@ -528,6 +566,10 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   // and for Green's identity the source-normal derivatives ∫_j ∂/∂n_ξ (1/r) = −n_j·∇_x∫_j 1/r,
   // ∫_j ∂/∂n_ξ (1/r₁) = −n̄_j·∇_x∫_j 1/r₁ (n̄ = (n_x, n_y, −n_z), the image's normal)
   Eigen::MatrixXd S0(Nr, N), S1(Nr, N), D0(Nr, N), D1(Nr, N);
+  // finite depth: S²_ij = ∫_j 1/r₂ and its dipole D², the image in the seabed z = −h
+  // (ξ'' = (ξ, η, −2h − ζ): the same form as the free-surface image, mirrored about z = −h)
+  const std::size_t Nr2 = finite_depth ? Nr : 0;
+  Eigen::MatrixXd S2(Nr2, finite_depth ? N : 0), D2(Nr2, finite_depth ? N : 0);
   pool.parallel_for(Nr, [&](std::size_t b, std::size_t e) {
     for (std::size_t a = b; a < e; ++a) {
       const std::size_t i = rep[a];
@@ -547,9 +589,19 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
           D0(a, j) = P[i].n.dot(ra.grad);
           D1(a, j) = P[i].n.dot(m.grad);
         }
+        if (!finite_depth) continue;
+        const auto bv = mirrored(P[j].v, -depth);
+        const V3 bn = (bv[1] - bv[0]).cross(bv[2] - bv[0]).normalized();
+        const Rankine sb = rankine(bv, bn, P[i].c);
+        S2(a, j) = sb.S;
+        D2(a, j) =
+            pot ? -V3(P[j].n.x(), P[j].n.y(), -P[j].n.z()).dot(sb.grad) : P[i].n.dot(sb.grad);
       }
     }
   });
+  // the seabed image's parts (0 in deep water, where they are not stored)
+  auto s2 = [&](std::size_t a, std::size_t j) { return finite_depth ? S2(a, j) : 0.0; };
+  auto d2 = [&](std::size_t a, std::size_t j) { return finite_depth ? D2(a, j) : 0.0; };
   res.assembly_s += seconds_since(t0);
 
   // boundary data: generalised normals
@@ -564,16 +616,56 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   // rigid-lid / zero-potential limits: real systems, G = 1/r ± 1/r₁
   // (the body panels alone: these interior problems, Dirichlet on z = 0 or a rigid lid, have no
   // eigenfrequencies)
+  // In finite depth the infinite-frequency limit has the seabed's images too: G∞ = 1/r − 1/r₁ +
+  // 1/r₂ + W∞ (hydro/green_function_depth.h at K = ∞), W∞ smooth, integrated over the panels as
+  // the wave part is (9 points for near pairs, else the centroid); XS, XD hold S² + W∞ and their
+  // dipoles (rows: the body's representatives, columns: the body panels)
+  auto limit_extra = [&](Eigen::MatrixXd& XS, Eigen::MatrixXd& XD) {
+    const FiniteDepthGreen ginf(std::numeric_limits<double>::infinity(), depth);
+    const WaveKernel wk{0.0, &ginf};
+    XS.resize(Nbr, Nb);
+    XD.resize(Nbr, Nb);
+    pool.parallel_for(Nbr, [&](std::size_t b, std::size_t e) {
+      for (std::size_t a = b; a < e; ++a) {
+        const std::size_t i = rep[a];
+        for (std::size_t j = 0; j < Nb; ++j) {
+          const bool near = (P[i].c - P[j].c).norm() < o.near_factor * P[j].size;
+          cd G = 0.0;
+          Eigen::Vector4cd dG = Eigen::Vector4cd::Zero();
+          add_wave(wk, P[i].c, near ? P[j].q : std::vector<V3>{P[j].c}, P[j].area, G, dG);
+          XS(a, j) = S2(a, j) + G.real();
+          XD(a, j) = D2(a, j) + (pot ? -P[j].n.x() * dG[0].real() - P[j].n.y() * dG[1].real() +
+                                           P[j].n.z() * dG[3].real()
+                                     : P[i].n.x() * dG[0].real() + P[i].n.y() * dG[1].real() +
+                                           P[i].n.z() * dG[2].real());
+        }
+      }
+    });
+  };
   auto limit_added_mass = [&](double sign) {
     std::vector<Eigen::MatrixXd> parts;
     const auto S0b = S0.topLeftCorner(Nbr, Nb), S1b = S1.topLeftCorner(Nbr, Nb);
     const auto D0b = D0.topLeftCorner(Nbr, Nb), D1b = D1.topLeftCorner(Nbr, Nb);
+    Eigen::MatrixXd XS, XD;
+    if (finite_depth) limit_extra(XS, XD);
     for (std::size_t c = 0; c < ng; ++c) {
       const Eigen::MatrixXd q = ng == 1 ? Nn : project(Nn, sym, c, Nbr);
       auto red = [&](const Eigen::MatrixXd& rows) {
         return ng == 1 ? rows : reduce(rows, sym, c, Nbr);
       };
-      if (pot) {
+      if (finite_depth) {
+        // the same with the seabed's parts (A(∞) only: A(0) is not finite in finite depth)
+        if (pot) {
+          Eigen::MatrixXd M = red(-(D0b + sign * D1b + XD));
+          M.diagonal().array() += 2.0 * kPi;
+          parts.push_back(M.partialPivLu().solve(-red(S0b + sign * S1b + XS) * q));
+        } else {
+          Eigen::MatrixXd Kr = red(c4 * (D0b + sign * D1b + XD));
+          Kr.diagonal().array() += 0.5;
+          const Eigen::MatrixXd sig = Kr.partialPivLu().solve(q);
+          parts.push_back(red(c4 * (S0b + sign * S1b + XS)) * sig);
+        }
+      } else if (pot) {
         // (2π − D) φ = −S ∂φ/∂n
         Eigen::MatrixXd M = red(-(D0b + sign * D1b));
         M.diagonal().array() += 2.0 * kPi;
@@ -594,7 +686,9 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   };
   t0 = std::chrono::steady_clock::now();
   if (o.infinite_frequency) res.added_mass_inf = limit_added_mass(-1.0);
-  if (o.zero_frequency) res.added_mass_zero = limit_added_mass(+1.0);
+  // (finite depth: the zero-frequency heave added mass grows without bound, logarithmically,
+  // as in two dimensions — the rigid lid and seabed leave a source's flux nowhere to go)
+  if (o.zero_frequency && !finite_depth) res.added_mass_zero = limit_added_mass(+1.0);
   res.solve_s += seconds_since(t0);
 
   const std::size_t nb = headings.size(), nw = o.omegas_rad_s.size();
@@ -607,18 +701,26 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = o.omegas_rad_s[iw], K = w * w / g;
     t0 = std::chrono::steady_clock::now();
-    // one entry (row a: field panel i = rep[a], source panel j) from the wave part's G, ∇_x G
-    auto put = [&](std::size_t a, std::size_t i, std::size_t j, cd G, const Eigen::Vector3cd& dG) {
+    // the wave part: deep water, or finite depth (its roots and quadrature tabulated per ω)
+    std::optional<FiniteDepthGreen> fdg;
+    if (finite_depth) fdg.emplace(K, depth);
+    const WaveKernel wk{K, fdg ? &*fdg : nullptr};
+    // one entry (row a: field panel i = rep[a], source panel j) from the wave part's G and its
+    // gradient (∂x, ∂y, ∂z, ∂ζ)
+    auto put = [&](std::size_t a, std::size_t i, std::size_t j, cd G, const Eigen::Vector4cd& dG) {
       if (pot) {
-        // ∂G_w/∂n_ξ = −n̄_j·∇_x G_w (G_w depends on R and z + ζ)
+        // ∂G_w/∂n_ξ = −(n_x ∂_x + n_y ∂_y) G_w + n_z ∂_ζ G_w = −n̄_j·(∂x, ∂y, ∂ζ) G_w (deep
+        // water: ∂ζ = ∂z, G_w depends on R and z + ζ)
         const Eigen::Vector3cd nbar(P[j].n.x(), P[j].n.y(), -P[j].n.z());
-        Sm(a, j) = S0(a, j) + S1(a, j) + G;
+        const Eigen::Vector3cd dGs(dG[0], dG[1], dG[3]);
+        Sm(a, j) = S0(a, j) + S1(a, j) + s2(a, j) + G;
         // a lid source (ζ = 0, normal +z): ∂G/∂ζ = K G there (the free-surface condition in
         // ξ), so its dipole integral is K times its source integral, exactly
-        Km(a, j) = is_lid(j) ? -K * Sm(a, j) : cd(-(D0(a, j) + D1(a, j) - nbar.dot(dG)));
+        Km(a, j) =
+            is_lid(j) ? -K * Sm(a, j) : cd(-(D0(a, j) + D1(a, j) + d2(a, j) - nbar.dot(dGs)));
       } else {
-        Sm(a, j) = c4 * (S0(a, j) + S1(a, j) + G);
-        Km(a, j) = c4 * (D0(a, j) + D1(a, j) + P[i].n.cast<cd>().dot(dG));
+        Sm(a, j) = c4 * (S0(a, j) + S1(a, j) + s2(a, j) + G);
+        Km(a, j) = c4 * (D0(a, j) + D1(a, j) + d2(a, j) + P[i].n.cast<cd>().dot(dG.head<3>()));
       }
     };
     // each unordered pair of representatives once (by the lower), for every group element g:
@@ -647,14 +749,15 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
                 const bool near_ji = d < o.near_factor * P[i].size;
                 if (near_ij || near_ji || i == j) {
                   cd G = 0.0;
-                  Eigen::Vector3cd dG = Eigen::Vector3cd::Zero();
-                  add_wave(K, P[i].c, near_ij ? P[j].q : std::vector<V3>{P[j].c}, P[j].area, G, dG);
+                  Eigen::Vector4cd dG = Eigen::Vector4cd::Zero();
+                  add_wave(wk, P[i].c, near_ij ? P[j].q : std::vector<V3>{P[j].c}, P[j].area, G,
+                           dG);
                   evals += near_ij ? P[j].q.size() : 1;
                   put(a, i, j, G, dG);
                   if (twin) {
                     G = 0.0;
                     dG.setZero();
-                    add_wave(K, P[ib].c, near_ji ? P[jb].q : std::vector<V3>{P[jb].c}, P[jb].area,
+                    add_wave(wk, P[ib].c, near_ji ? P[jb].q : std::vector<V3>{P[jb].c}, P[jb].area,
                              G, dG);
                     evals += near_ji ? P[jb].q.size() : 1;
                     put(b, ib, jb, G, dG);
@@ -663,19 +766,21 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
                 }
                 const double dx = P[i].c.x() - P[j].c.x(), dy = P[i].c.y() - P[j].c.y();
                 const double R = std::hypot(dx, dy);
-                const WaveGreen wg = deep_wave_green(K, R, std::min(P[i].c.z() + P[j].c.z(), 0.0));
+                const DepthWaveGreen wg = wk.eval(R, P[i].c.z(), P[j].c.z());
                 ++evals;
-                Eigen::Vector3cd dG(0.0, 0.0, wg.dG_dz);
+                Eigen::Vector4cd dG(0.0, 0.0, wg.dG_dz, wg.dG_dzeta);
                 if (R > 1e-12) {
-                  dG.x() = wg.dG_dR * (dx / R);
-                  dG.y() = wg.dG_dR * (dy / R);
+                  dG[0] = wg.dG_dR * (dx / R);
+                  dG[1] = wg.dG_dR * (dy / R);
                 }
                 put(a, i, j, wg.G * P[j].area, dG * P[j].area);
                 if (!twin) continue;
                 // r_b − g r_a = g (r_b' − r_a) with r_b' = g r_b = j: the horizontal offset
-                // reversed, then reflected by g
-                dG.x() = -sym.flip[gi][0] * dG.x();
-                dG.y() = -sym.flip[gi][1] * dG.y();
+                // reversed, then reflected by g; the field and source depths swap (G is
+                // symmetric in z and ζ)
+                dG[0] = -sym.flip[gi][0] * dG[0];
+                dG[1] = -sym.flip[gi][1] * dG[1];
+                std::swap(dG[2], dG[3]);
                 put(b, ib, jb, wg.G * P[jb].area, dG * P[jb].area);
               }
       }
@@ -695,6 +800,18 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
       const V3 x = P[i].c - ref_W;
       for (std::size_t h = 0; h < nb; ++h) {
         const double cb = std::cos(headings[h]), sb = std::sin(headings[h]);
+        if (fdg) {
+          // finite depth: φ_I = (i g/ω) Z(z) e^{−i k₀ (x cos β + y sin β)}, Z = cosh k₀(z+h) /
+          // cosh k₀h, ∂φ_I/∂z = k₀ tanh k₀(z+h) φ_I (Dean & Dalrymple 1991, eq. 3.23)
+          const double k0 = fdg->k0(), zc = P[i].c.z();
+          const cd ph = cd(0.0, g / w) * fdg->vertical(zc) *
+                        std::exp(cd(0.0, -k0 * (x.x() * cb + x.y() * sb)));
+          const cd dn = ph * (cd(0.0, -k0 * cb) * P[i].n.x() + cd(0.0, -k0 * sb) * P[i].n.y() +
+                              k0 * std::tanh(k0 * (zc + depth)) * P[i].n.z());
+          phiI(i, h) = ph;
+          rhs(i, 6 + h) = -dn;
+          continue;
+        }
         // φ_I = (i g/ω) e^{K z − i K (x cos β + y sin β)}, z of the panel (free surface 0)
         const cd e = std::exp(cd(K * P[i].c.z(), -K * (x.x() * cb + x.y() * sb)));
         const cd ph = cd(0.0, g / w) * e;
@@ -775,6 +892,21 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
     }
     // far-field damping: B_jj = (ρωK/4π) ∫ |H_j(θ)|² dθ, H_j = ∫ σ_j E dS (source form) or
     // ∫ (∂φ_j/∂n E − φ_j ∂E/∂n) dS (Green's identity), E = e^{Kζ + iK(ξ cos θ + η sin θ)}
+    // finite depth: E = Z(ζ) e^{i k₀(ξ cos θ + η sin θ)}, ∂E/∂ζ = k₀ tanh k₀(ζ+h) E, and the
+    // radiated power through a far cylinder, with the far field −2πi C₀ H₀⁽²⁾(k₀R) of G
+    // (hydro/green_function_depth.h; C₀ = c Z(z) Z(ζ)) and ∫_{−h}^0 Z² dz = I_Z, gives
+    // B_jj = (ρω / 2π) c² I_Z ∫ |H_j|² dθ (deep water: c = K, I_Z = 1/2K, the formula above);
+    // the group velocity is in I_Z = tanh(k₀h) c_g / (k₀ c_p), c_g/c_p = ½(1 + 2k₀h/sinh 2k₀h)
+    const double kw = fdg ? fdg->k0() : K;
+    double bscale = rho * w * K / (4.0 * kPi);
+    if (fdg) {
+      const double k0 = fdg->k0(), e2 = std::exp(-2.0 * k0 * depth);
+      const double sech2 = 4.0 * e2 / ((1.0 + e2) * (1.0 + e2));
+      const double c = k0 * k0 / (K + depth * k0 * k0 * sech2);
+      // I_Z = (h/2 + sinh 2k₀h / 4k₀) / cosh² k₀h = (h/2) sech² + tanh(k₀h) / (2k₀)
+      const double IZ = 0.5 * depth * sech2 + std::tanh(k0 * depth) / (2.0 * k0);
+      bscale = rho * w / (2.0 * kPi) * c * c * IZ;
+    }
     Matrix6d Bf = Matrix6d::Zero();
     const int nt = 256;
     // (E and ∂E/∂n once per panel and angle for the 6 modes; each H_j sums in the same order)
@@ -783,10 +915,13 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
       std::array<cd, 6> H{};
       for (std::size_t i = 0; i < Nb; ++i) {
         const V3 x = P[i].c - ref_W;
-        const cd E = std::exp(cd(K * P[i].c.z(), K * (x.x() * ct + x.y() * st)));
+        const cd E =
+            fdg ? fdg->vertical(P[i].c.z()) * std::exp(cd(0.0, kw * (x.x() * ct + x.y() * st)))
+                : std::exp(cd(K * P[i].c.z(), K * (x.x() * ct + x.y() * st)));
         if (pot) {
           // H = ∫ (∂φ/∂n E − φ ∂E/∂n) dS
-          const cd dE = E * cd(K * P[i].n.z(), K * (P[i].n.x() * ct + P[i].n.y() * st));
+          const double kz = fdg ? kw * std::tanh(kw * (P[i].c.z() + depth)) : K;
+          const cd dE = E * cd(kz * P[i].n.z(), kw * (P[i].n.x() * ct + P[i].n.y() * st));
           for (int j = 0; j < 6; ++j) H[j] += (rhs(i, j) * E - phi(i, j) * dE) * area(i);
         } else {
           for (int j = 0; j < 6; ++j) H[j] += sig(i, j) * area(i) * E;
@@ -794,7 +929,7 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
       }
       for (int j = 0; j < 6; ++j) Bf(j, j) += std::norm(H[j]) * (2.0 * kPi / nt);
     }
-    res.damping_far_field.push_back(Bf * (rho * w * K / (4.0 * kPi)));
+    res.damping_far_field.push_back(Bf * bscale);
     res.post_s += seconds_since(t0);
   }
   res.green_evaluations = green_evals;
@@ -821,6 +956,11 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
   buoyancy::TriMesh mesh_W = hull.mesh_H;
   for (auto& v : mesh_W.vertices) v = pose * v;
   const V3 G_W = pose * hull.cg_H;
+  const bool finite_depth = o.depth_m > 0.0 && std::isfinite(o.depth_m);
+  if (finite_depth && o.mean_drift)
+    throw Error(where +
+                ": panel method: mean drift: not implemented in finite depth (the far-field and "
+                "near-field drift of hydro/mean_drift.h are deep-water); solve without it");
   PanelMethodOptions oo = o;
   oo.density_kg_m3 = hull.water_density_kg_m3;
   oo.keep_potentials = o.mean_drift;
@@ -842,6 +982,7 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
                           ": panel method: the irregular-frequency lid needs the potential "
                           "formulation; solved without it");
   db.source = where;
+  if (finite_depth) db.depth_m = o.depth_m;
   db.density_kg_m3 = hull.water_density_kg_m3;
   db.gravity_m_s2 = o.gravity_m_s2;
   db.omegas_rad_s = o.omegas_rad_s;
@@ -853,7 +994,11 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
     sd.damping.push_back(m6(r.damping[i]));
   }
   sd.added_mass_inf = m6(r.added_mass_inf);
-  if (o.zero_frequency) {
+  if (o.zero_frequency && finite_depth)
+    db.warnings.push_back(where +
+                          ": panel method: A(0) not computed in finite depth (the heave added "
+                          "mass grows without bound as ω → 0)");
+  if (o.zero_frequency && !finite_depth) {
     sd.has_added_mass_zero = true;
     sd.added_mass_zero = m6(r.added_mass_zero);
   }

@@ -109,8 +109,12 @@ struct PanelMethodOptions {
   /// hydro/mean_drift.h); costs Nb × (6 + headings) complex numbers per frequency.
   bool keep_potentials = false;
   /// panel_method(hull, …): also the mean drift (hydro/mean_drift.h), free and fixed, into
-  /// the database (keeps the potentials while it runs)
+  /// the database (keeps the potentials while it runs); deep water only (an Error in finite
+  /// depth: hydro/mean_drift.h is deep-water)
   bool mean_drift = true;
+  /// Water depth h [m]: ≤ 0 or ∞ deep water; finite: the seabed z = −h in the Green function
+  /// (hydro/green_function_depth.h) and the incident wave; the wetted mesh must lie above it.
+  double depth_m = 0.0;
 };
 
 /// Everything the solver computes, in world axes at equilibrium (free surface z = 0), about

@@ -1,0 +1,192 @@
+// ctest-labels: unit physics
+// The panel method in finite depth (hydro/panel_method.h, depth_m; the Green function of
+// hydro/green_function_depth.h; the standing cylinder against MacCamy & Fuchs is in
+// panel_method_depth_slow_test.cpp):
+// - a floating hemisphere in water ten radii deep against the same hemisphere in deep water,
+//   and at h = 2a the Haskind and far-field energy checks;
+// - port/starboard and fore/aft symmetry reduce the finite-depth system to the same answer;
+// - a wetted mesh below the seabed and the (deep-water) mean drift are refused, with one line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "buoyancy/hull_generators.h"
+#include "buoyancy/mesh.h"
+#include "core/error.h"
+#include "hydro/panel_method.h"
+
+namespace {
+
+using namespace seaway;
+using namespace seaway::hydro;
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+constexpr double kRho = 1025.0, kG = 9.81;
+
+// an exactly mirror-symmetric copy of m (the x > 0, y > 0 quarter mirrored twice)
+buoyancy::TriMesh quarter_mirrored(const buoyancy::TriMesh& m) {
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  for (const auto& t : m.triangles) {
+    std::array<Eigen::Vector3d, 3> v{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
+    for (auto& p : v)
+      for (int k = 0; k < 2; ++k)
+        if (std::abs(p[k]) < 1e-12) p[k] = 0.0;
+    const Eigen::Vector3d c = (v[0] + v[1] + v[2]) / 3.0;
+    if (c.x() > 0.0 && c.y() > 0.0) tris.push_back(v);
+  }
+  for (int axis : {1, 0}) {
+    const std::size_t n = tris.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      auto v = tris[i];
+      for (auto& p : v) p[axis] = -p[axis];
+      std::swap(v[1], v[2]);  // keep the outward orientation
+      tris.push_back(v);
+    }
+  }
+  buoyancy::TriMesh out;
+  for (const auto& v : tris) {
+    const auto k = std::uint32_t(out.vertices.size());
+    for (const auto& p : v) out.vertices.push_back(p);
+    out.triangles.push_back({k, k + 1, k + 2});
+  }
+  buoyancy::weld_vertices(out);
+  return out;
+}
+
+buoyancy::TriMesh hemisphere_W(double R, int segments, int rings) {
+  buoyancy::HemisphereParams p;
+  p.radius_m = R;
+  p.deck_above_m = 0.2 * R;
+  p.segments = segments;
+  p.rings = rings;
+  buoyancy::TriMesh m = buoyancy::make_hemisphere(p);
+  buoyancy::transform_mesh(m, 1.0, Eigen::Vector3d(0, 0, -R));  // flat face on z = 0
+  return quarter_mirrored(m);
+}
+
+TEST(PanelMethodFiniteDepth, HemisphereTenRadiiDeepAgreesWithDeepWater) {
+  const double a = 1.0;
+  PanelMethodOptions o;
+  o.zero_frequency = false;
+  o.headings_rad = {kPi};
+  for (double ka : {0.5, 1.0, 2.0}) o.omegas_rad_s.push_back(std::sqrt(ka / a * kG));
+  const buoyancy::TriMesh mesh = hemisphere_W(a, 16, 5);
+  const PanelResult deep = solve_panel_method(mesh, Eigen::Vector3d::Zero(), o, "hemisphere");
+  o.depth_m = 10.0 * a;
+  const PanelResult fin = solve_panel_method(mesh, Eigen::Vector3d::Zero(), o, "hemisphere");
+  // at h = 10a and ka ≥ 0.5 the depth is Kh ≥ 5 (tanh Kh = 1 − 9e-5): the incident wave and the
+  // propagating mode differ from deep water by e^{−2Kh} ≤ 5e-5; the seabed's near field (its
+  // images at ≥ 2h − 2a = 18a) changes A by the order of the dipole image (a/2h)³ ≈ 1e-4. Allowed:
+  // 1e-3 of the largest term of each matrix.
+  const double m = kRho * 2.0 / 3.0 * kPi * a * a * a;
+  for (std::size_t i = 0; i < o.omegas_rad_s.size(); ++i) {
+    const double w = o.omegas_rad_s[i];
+    const double dA = (fin.added_mass[i] - deep.added_mass[i]).cwiseAbs().maxCoeff() / m;
+    const double dB = (fin.damping[i] - deep.damping[i]).cwiseAbs().maxCoeff() / (m * w);
+    const Vector6c Xd = deep.froude_krylov[0][i] + deep.scattered[0][i];
+    const Vector6c Xf = fin.froude_krylov[0][i] + fin.scattered[0][i];
+    const double dX = (Xf - Xd).cwiseAbs().maxCoeff() / Xd.cwiseAbs().maxCoeff();
+    std::printf("hemisphere h = 10a, ka %.1f: |dA|/m %.2e |dB|/(m w) %.2e |dX|/|X| %.2e\n",
+                w * w * a / kG, dA, dB, dX);
+    EXPECT_LT(dA, 1e-3);
+    EXPECT_LT(dB, 1e-3);
+    EXPECT_LT(dX, 1e-3);
+  }
+  const double dAinf = (fin.added_mass_inf - deep.added_mass_inf).cwiseAbs().maxCoeff() / m;
+  std::printf("hemisphere h = 10a: |dA(inf)|/m %.2e\n", dAinf);
+  EXPECT_LT(dAinf, 1e-3);
+}
+
+TEST(PanelMethodFiniteDepth, HemisphereModerateDepthHaskindAndEnergy) {
+  const double a = 1.0, h = 2.0;
+  PanelMethodOptions o;
+  o.depth_m = h;
+  o.zero_frequency = false;
+  o.headings_rad = {kPi, 3.0 * kPi / 4.0};
+  for (double k0a : {0.5, 1.0, 2.0}) {
+    const double k = k0a / a;
+    o.omegas_rad_s.push_back(std::sqrt(kG * k * std::tanh(k * h)));
+  }
+  // the mesh and tolerances of the deep-water check (tests/hydro/panel_method_test.cpp,
+  // HemisphereCoarse: 24 × 6, far field 4 %, Haskind 2 %): finite depth must hold them too
+  const PanelResult r =
+      solve_panel_method(hemisphere_W(a, 24, 6), Eigen::Vector3d::Zero(), o, "hemisphere");
+  for (std::size_t i = 0; i < o.omegas_rad_s.size(); ++i) {
+    // energy: B_jj against the far-field radiated power (finite-depth Kochin function); surge
+    // and heave (a hemisphere pitching about its centre makes no waves: B55 ≈ 0)
+    for (int j : {0, 2}) {
+      const double B = r.damping[i](j, j), Bf = r.damping_far_field[i](j, j);
+      std::printf("h = 2a, omega %.3f: B%d%d %.4g far field %.4g (%+.2f%%)\n", o.omegas_rad_s[i],
+                  j + 1, j + 1, B, Bf, 100 * (Bf / B - 1));
+      EXPECT_NEAR(Bf, B, 0.04 * B) << "mode " << j + 1 << " omega " << o.omegas_rad_s[i];
+    }
+    // Haskind against the direct excitation: the forces (the hemisphere's moments about its
+    // centre vanish)
+    for (std::size_t hd = 0; hd < o.headings_rad.size(); ++hd) {
+      const Vector6c X = r.froude_krylov[hd][i] + r.scattered[hd][i];
+      const Vector6c Xh = r.haskind[hd][i];
+      for (int k = 0; k < 3; ++k) {
+        std::printf("  heading %zu X%d %.4g Haskind %.4g\n", hd, k + 1, std::abs(X[k]),
+                    std::abs(Xh[k]));
+        EXPECT_LT(std::abs(Xh[k] - X[k]), 0.02 * std::abs(X[k]) + 1e-6 * std::abs(X[2]))
+            << "mode " << k + 1 << " heading " << hd << " omega " << o.omegas_rad_s[i];
+      }
+    }
+    // A and B symmetric
+    EXPECT_LT((r.added_mass[i] - r.added_mass[i].transpose()).cwiseAbs().maxCoeff(),
+              1e-3 * r.added_mass[i].cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(PanelMethodFiniteDepth, SymmetryReducedSameAsFull) {
+  const double h = 1.6;
+  PanelMethodOptions o;
+  o.depth_m = h;
+  o.zero_frequency = false;
+  o.headings_rad = {kPi, 2.5};
+  o.omegas_rad_s = {1.5, 3.5};
+  const buoyancy::TriMesh mesh = hemisphere_W(1.0, 12, 4);
+  const PanelResult q = solve_panel_method(mesh, Eigen::Vector3d(0.1, 0.0, 0.0), o, "hemi");
+  o.symmetry_reduce = false;
+  const PanelResult f = solve_panel_method(mesh, Eigen::Vector3d(0.1, 0.0, 0.0), o, "hemi");
+  EXPECT_EQ(q.symmetry.size(), 2u);  // both planes
+  EXPECT_EQ(f.symmetry, "");
+  double d = 0.0;
+  for (std::size_t i = 0; i < o.omegas_rad_s.size(); ++i) {
+    d = std::max(d, (q.added_mass[i] - f.added_mass[i]).cwiseAbs().maxCoeff() /
+                        f.added_mass[i].cwiseAbs().maxCoeff());
+    d = std::max(d, (q.damping[i] - f.damping[i]).cwiseAbs().maxCoeff() /
+                        f.damping[i].cwiseAbs().maxCoeff());
+    for (std::size_t hd = 0; hd < o.headings_rad.size(); ++hd) {
+      const Vector6c a = q.froude_krylov[hd][i] + q.scattered[hd][i];
+      const Vector6c b = f.froude_krylov[hd][i] + f.scattered[hd][i];
+      d = std::max(d, (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff());
+    }
+  }
+  d = std::max(d, (q.added_mass_inf - f.added_mass_inf).cwiseAbs().maxCoeff() /
+                      f.added_mass_inf.cwiseAbs().maxCoeff());
+  std::printf("finite depth: symmetry-reduced vs full, max relative difference %.2e\n", d);
+  EXPECT_LT(d, 1e-10);
+}
+
+TEST(PanelMethodFiniteDepth, RefusesAMeshBelowTheSeabed) {
+  PanelMethodOptions o;
+  o.depth_m = 0.5;  // the hemisphere's radius is 1
+  o.omegas_rad_s = {1.0};
+  try {
+    solve_panel_method(hemisphere_W(1.0, 8, 3), Eigen::Vector3d::Zero(), o, "hemi.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("hemi.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("depth_m"), std::string::npos) << m;
+    EXPECT_NE(m.find("below the seabed"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+}  // namespace
