@@ -107,7 +107,8 @@ int cmd_hydro(const std::vector<std::string>& args) {
               "coupling, max error of the fitted A, B). --fn, --heading, --omega, --stations run\n"
               "strip theory with those settings over the hull's own (docs/hulls.md).\n"
               "--method panel computes the database with seaway's 3D panel method (zero speed,\n"
-              "deep water) from the hull's \"panel_method\" settings or their defaults; strip\n"
+              "deep water, or the settings' depth_m) from the hull's \"panel_method\" settings or\n"
+              "their defaults (the depth goes into <out>/<stem>.pot as WAMIT's HBOT); strip\n"
               "likewise with strip theory; hull (default) uses what the hull file names.\n"
               "--make-hulme DIR writes the Hulme (1982) hemisphere database (WAMIT files, ULEN 1,\n"
               "about the waterplane centre) from assets/reference (docs/physics.md).");

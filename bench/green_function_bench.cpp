@@ -2,15 +2,19 @@
 // on one core over the (X, Y) range of the hemisphere panel method (X = KR ≤ 6, Y ≤ 6), against
 // the plain baseline of one std::cyl_bessel_j(0, x) call — the ratio says how many Bessel J₀
 // calls one G, ∇G evaluation costs (issue 25 asks for Green-function evaluations per second).
-// Also one complex dense LU at N = 1000 (the solve of a 1000-panel body at one frequency).
+// The finite-depth wave part (hydro/green_function_depth.h) on the same footing, both of its
+// evaluations. Also one complex dense LU at N = 1000 (the solve of a 1000-panel body at one
+// frequency).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <vector>
 
 #include "hydro/green_function.h"
+#include "hydro/green_function_depth.h"
 
 namespace {
 
@@ -44,6 +48,36 @@ void GreenFunction_deep_wave_green(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(GreenFunction_deep_wave_green)->Name("GreenFunction/deep_wave_green_X0-6_Y0-6");
+
+// The finite-depth wave part (hydro/green_function_depth.h) at Kh = 2 (h = 2, K = 1), source at
+// mid-depth, field points over −h < z < 0 at R/h < 1/2 (the integral form: the deep-water
+// function plus the smooth remainder by quadrature) and 1/2 ≤ R/h < 4 (John's series): both
+// against the deep-water function on the same (R, z + ζ) points (the ratio is the cost of depth).
+std::vector<std::array<double, 2>> depth_points(double r0, double r1) {
+  std::vector<std::array<double, 2>> p;
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 16; ++j) p.push_back({r0 + (r1 - r0) * i / 64.0, -0.02 - 1.95 * j / 16.0});
+  return p;
+}
+void GreenFunction_depth(benchmark::State& st, double r0, double r1) {
+  const FiniteDepthGreen g(1.0, 2.0);
+  const auto p = depth_points(r0, r1);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(g.wave(p[k][0], p[k][1], -1.0));
+    k = (k + 1) % p.size();
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK_CAPTURE(GreenFunction_depth, integral, 0.0, 1.0)
+    ->Name("GreenFunction/finite_depth_Kh2_R0-0.5h");
+BENCHMARK_CAPTURE(GreenFunction_depth, series, 1.0, 8.0)
+    ->Name("GreenFunction/finite_depth_Kh2_R0.5h-4h");
+void GreenFunction_depth_setup(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(FiniteDepthGreen(1.0, 2.0).k0());
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(GreenFunction_depth_setup)->Name("GreenFunction/finite_depth_setup_per_frequency");
 
 void PanelLU_baseline_complex_gemm_1000(benchmark::State& st) {
   using M = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic>;

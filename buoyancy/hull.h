@@ -48,7 +48,7 @@ struct StripTheorySettings {
 };
 
 /// The settings of `"hydrodynamics": {"panel_method": {...}}` (docs/hulls.md, "Panel method"):
-/// what hydro::panel_method computes for the hull (zero speed, deep water).
+/// what hydro::panel_method computes for the hull (zero speed, deep or finite depth).
 struct PanelMethodSettings {
   /// Wetted triangles longer than this are split (4-way, repeatedly) [m]; 0: the mesh as is.
   double max_panel_m = 0.0;
@@ -61,6 +61,9 @@ struct PanelMethodSettings {
   /// mirror symmetry used to reduce the system: "auto", "none", "port_starboard", "fore_aft"
   /// or "both" (hydro::PanelSymmetry)
   std::string symmetry = "auto";
+  /// water depth [m]: ≤ 0 (or absent) deep water; > 0 a seabed at z = −depth_m (the mean drift
+  /// is then not computed: deep water only)
+  double depth_m = 0.0;
 };
 
 /// The settings of `"hydrodynamics": {"drift_force": {...}}` (docs/formats.md, "Drift force"):

@@ -139,6 +139,11 @@ PanelMethodSettings panel_method_settings(const nlohmann::json& j, const std::st
     if (!(w[1] > w[0])) r.fail("omega_range_rad_s", "max must exceed min");
     s.omega_range_rad_s = std::pair{w[0], w[1]};
   }
+  // water depth: a number, ≤ 0 deep water (the hull's mesh is checked against it when solved)
+  if (r.has("depth_m")) {
+    s.depth_m = r.number("depth_m");
+    if (!std::isfinite(s.depth_m)) r.fail("depth_m", "must be a finite number (<= 0: deep water)");
+  }
   r.finish();
   return s;
 }

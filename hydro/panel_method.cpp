@@ -983,6 +983,10 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
                           "formulation; solved without it");
   db.source = where;
   if (finite_depth) db.depth_m = o.depth_m;
+  if (finite_depth && !o.mean_drift)
+    db.warnings.push_back(where +
+                          ": panel method: mean drift not computed (finite depth: hydro/"
+                          "mean_drift.h is deep-water only)");
   db.density_kg_m3 = hull.water_density_kg_m3;
   db.gravity_m_s2 = o.gravity_m_s2;
   db.omegas_rad_s = o.omegas_rad_s;

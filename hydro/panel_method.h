@@ -1,7 +1,7 @@
 #pragma once
 // seaway's 3D linear potential-flow panel method at zero forward speed, frequency domain, deep
-// water: radiation in six modes and diffraction for given headings on the wetted surface of a
-// hull mesh at its calm-water equilibrium, filling a hydro::Database (method kPanelMethod).
+// or finite depth: radiation in six modes and diffraction for given headings on the wetted surface
+// of a hull mesh at its calm-water equilibrium, filling a hydro::Database (method kPanelMethod).
 //
 // Formulation (default, `potential_formulation`): Green's second identity for the potential,
 // constant φ_j and ∂φ/∂n on each wetted triangle, collocated at the centroids (the potential
@@ -12,7 +12,8 @@
 //   φ(x) = −(1/4π) Σ_j σ_j ∫_{S_j} G dS,  ∂φ/∂n(x_i) = σ_i/2 − (1/4π) Σ_j σ_j n_i·∇_x ∫_{S_j} G dS
 // (the 'indirect' method of NEMOH/Capytaine); it converges worse for forces here (the hemisphere
 // is 2–3% high at 2000 panels against ≤ 1% for the identity; docs/validation.md §6).
-// G is the deep-water free-surface Green function (hydro/green_function.h). The Rankine parts
+// G is the deep-water free-surface Green function (hydro/green_function.h), or with `depth_m`
+// the finite-depth one (hydro/green_function_depth.h; "Finite depth" below). The Rankine parts
 // 1/r and 1/r₁ (image above the free surface) are integrated over each triangle analytically
 // (Newman 1986, "Distributions of sources and normal dipoles over a quadrilateral panel", J. Eng.
 // Math. 20:113: edge logarithms and the solid angle, the latter by van Oosterom & Strackee 1983),
@@ -56,7 +57,20 @@
 // φ(g r_a) = Σ_χ χ(g) x_χ(a) — the full-mesh potentials, the same as without (to round-off).
 // Each right side (any mode, any heading) is split, so nothing assumes a mode's parity.
 //
-// Limits: zero speed, infinite depth (mean drift: hydro/mean_drift.h); the lid needs the
+// Finite depth (option `depth_m` = h > 0; the seabed z = −h, the wetted mesh above it, no panels
+// needed on the seabed): G = 1/r + 1/r₁ + 1/r₂ + G_w with r₂ the distance to the source's image
+// in the seabed (ξ, η, −2h − ζ), integrated over each panel analytically like 1/r₁ (the image
+// panel mirrored about z = −h), and G_w, smooth, from hydro/green_function_depth.h (a function
+// of R, z and ζ separately: ∂G/∂n_ξ = −(n_x ∂_x + n_y ∂_y) G_w + n_z ∂_ζ G_w). The incident wave
+// φ_I = (i g/ω) cosh k₀(z+h)/cosh k₀h e^{−i k₀(x cos β + y sin β)}, k₀ tanh k₀h = ω²/g; the
+// Kochin function takes E = cosh k₀(ζ+h)/cosh k₀h e^{i k₀(…)} and the radiated power the
+// finite-depth far field (B_jj = (ρω/2π) c² I_Z ∫|H_j|² dθ, panel_method.cpp); A(∞) has the
+// images of φ = 0 on z = 0 and of the seabed (G∞, the same file); A(0) is not computed (in finite
+// depth the heave added mass grows without bound as ω → 0); the mean drift is deep-water only
+// (panel_method(hull, …) refuses `mean_drift` in finite depth). Symmetry and the lid work as in
+// deep water (G is still even under the reflections, and symmetric in z and ζ).
+//
+// Limits: zero speed; mean drift in deep water only (hydro/mean_drift.h); the lid needs the
 // potential formulation and star-shaped waterplanes. docs/physics.md, "Panel method".
 #include <Eigen/Core>
 #include <array>

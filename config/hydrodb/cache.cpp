@@ -371,6 +371,8 @@ std::string panel_method_cache_key(const buoyancy::Hull& hull, const hydro::Pane
   f.i(o.infinite_frequency ? 1 : 0);
   f.i(o.zero_frequency ? 1 : 0);
   f.i(static_cast<std::int64_t>(o.symmetry));
+  // (finite depth only, so the deep-water keys of existing caches stay valid)
+  if (o.depth_m > 0.0 && std::isfinite(o.depth_m)) f.d(o.depth_m);
   char b[17];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(f.h));
   return b;

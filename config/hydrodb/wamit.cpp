@@ -565,6 +565,25 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     write_file_atomic(p, os.str());
     out.push_back(p);
   };
+  // the run's water depth as WAMIT carries it: HBOT, the second line of its potential control
+  // file <stem>.pot (WAMIT User Manual, "POTEN control file": header, HBOT, IRAD IDIFF, NPER,
+  // PER(1..NPER), NBETA, BETA(1..NBETA), NBODY, GDF, XBODY(1..4), IMODE(1..6)); −1 (≤ 0) is
+  // infinite depth; HBOT in metres / ULEN like every length, periods [s], β [deg] as in .3.
+  // Written for the record (no .gdf goes with it): readers that look for the depth there
+  // (BEMRosetta's .pot loader) find it.
+  {
+    std::ostringstream os;
+    os << "seaway " << (db.label.empty() ? std::string("database") : db.label)
+       << " (POTEN control file: the run's depth, periods and headings)\n";
+    os << fmt(std::isfinite(db.depth_m) ? db.depth_m / L : -1.0) << "  HBOT\n";
+    os << "1 1  IRAD, IDIFF\n" << db.excitation_omegas_rad_s.size() << "  NPER\n";
+    for (double w : db.excitation_omegas_rad_s) os << fmt(kTwoPi / w) << '\n';
+    os << db.headings_rad.size() << "  NBETA\n";
+    for (double b : db.headings_rad) os << fmt(ocean::rad_to_deg(map_heading(b, cv, true))) << '\n';
+    os << "1  NBODY\n" << stem.filename().string() << ".gdf\n0 0 0 0  XBODY\n1 1 1 1 1 1  IMODE\n";
+    write_file_atomic(path(".pot"), os.str());
+    out.push_back(path(".pot"));
+  }
   // (no <stem>.9: the free body's near field does not agree with its far field — an open
   // defect, docs/validation.md §6d — so only the far field of the free body is written)
   write_drift(".8", s.drift_far_field, true);

@@ -72,6 +72,8 @@ hydro::Database read_wamit(const std::filesystem::path& file_1, const WamitOptio
 /// (when present), and the mean drift when the database has it (.8 far field, modes 1, 2, 6;
 /// .9 near field, 1–6; the body free; <stem>_fixed.8/.9 the body fixed; F / (ρ g A² Lᵏ), k = 1
 /// forces, 2 moments; export only),
+/// and <stem>.pot, WAMIT's potential control file with the water depth HBOT (−1 infinite),
+/// the periods and headings (export only; the depth as WAMIT records it),
 /// non-dimensional with ULEN ulen_m, ρ and g of the database, in the given
 /// conventions (default WAMIT's: body axes, I the force mode, β towards); each file written
 /// atomically. Returns the paths written.
