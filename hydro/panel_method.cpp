@@ -937,6 +937,11 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
 }
 
 DriftInput drift_input(const PanelResult& r, const PanelMethodOptions& o) {
+  // the mean drift of hydro/mean_drift.h is deep-water (its incident wave and Kochin function):
+  // a finite-depth solve is refused rather than given a deep-water answer
+  if (o.depth_m > 0.0 && std::isfinite(o.depth_m))
+    throw Error("panel method: mean drift: not implemented in finite depth (depth_m " +
+                std::to_string(o.depth_m) + " m): hydro/mean_drift.h is deep-water only");
   DriftInput in;
   in.panel_vertices = r.panel_vertices;
   in.body_potentials = r.body_potentials;

@@ -277,7 +277,9 @@ std::optional<hydro::Database> load_hydrodynamics(
         break;
     }
   } catch (const Error& e) {
-    throw Error(hull.source + ": " + e.what());
+    // (the solvers' own errors already name the hull's file: not twice)
+    const std::string m = e.what();
+    throw Error(m.rfind(hull.source + ":", 0) == 0 ? m : hull.source + ": " + m);
   }
   if (!hs.reference_point_H) {
     // no importer can read the reference point from its files: the default is a guess, and a

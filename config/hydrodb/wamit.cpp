@@ -569,8 +569,8 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
   // file <stem>.pot (WAMIT User Manual, "POTEN control file": header, HBOT, IRAD IDIFF, NPER,
   // PER(1..NPER), NBETA, BETA(1..NBETA), NBODY, GDF, XBODY(1..4), IMODE(1..6)); −1 (≤ 0) is
   // infinite depth; HBOT in metres / ULEN like every length, periods [s], β [deg] as in .3.
-  // Written for the record (no .gdf goes with it): readers that look for the depth there
-  // (BEMRosetta's .pot loader) find it.
+  // Written for the record (the .gdf it names is `seaway hydro`'s mesh export, when written):
+  // readers that look for the depth there (BEMRosetta's .pot loader) find it.
   {
     std::ostringstream os;
     os << "seaway " << (db.label.empty() ? std::string("database") : db.label)

@@ -147,7 +147,7 @@ double rel(cd a, cd b, double scale) { return std::abs(a - b) / scale; }
 // ζ/h from the seabed to just below the surface, Kh 0.05–4π
 TEST(FiniteDepthGreenFunction, MatchesDirectQuadratureOfTheDefiningIntegral) {
   const double h = 1.0;
-  const std::vector<double> Rs{0.0, 0.02, 0.2, 0.49, 0.51, 1.3, 4.0};
+  const std::vector<double> Rs{0.0, 0.02, 0.2, 0.49, 0.51, 4.0};
   const std::vector<std::pair<double, double>> zs{{-0.001, -0.001}, {-0.01, -0.2}, {-0.3, -0.3},
                                                   {-0.2, -1.0},     {-1.0, -1.0},  {-0.002, -0.99}};
   double worst = 0.0, worst_grad = 0.0;

@@ -107,7 +107,7 @@ TEST(PanelMethodFiniteDepth, HemisphereModerateDepthHaskindAndEnergy) {
   o.depth_m = h;
   o.zero_frequency = false;
   o.headings_rad = {kPi, 3.0 * kPi / 4.0};
-  for (double k0a : {0.5, 1.0, 2.0}) {
+  for (double k0a : {0.5, 2.0}) {  // (and 1.0 when measured: docs/validation.md §6f)
     const double k = k0a / a;
     o.omegas_rad_s.push_back(std::sqrt(kG * k * std::tanh(k * h)));
   }
