@@ -173,6 +173,27 @@ DeepPV deep_pv(double X, double Y) {
     // D₀ + 1/X = X / (r (Y + r))
     out.F_X =
         -eY * (1.0 - 0.5 * kPi * struve_h1(X) - y1_regular(X)) - eY * (X / (r * (Y + r)) + sumD);
+    if (!std::isfinite(out.F) || !std::isfinite(out.F_X)) {
+      // large Y (≳ 65: Y^n and n! overflow before the series converges; deep sources under
+      // short waves, or the finite-depth remainder's deep part, hydro/green_function_depth.h):
+      // the integrals scaled by e^{−Y}, ∫₀^Y e^{t−Y} (…) dt, by Gauss–Legendre on [Y − 40, Y] in
+      // two halves (below, e^{t−Y} < e^{−40} of the rest)
+      double I0 = 0.0, I1 = 0.0;
+      const auto& q = legendre();
+      const double a = std::max(0.0, Y - 40.0), hw = 0.25 * (Y - a);
+      for (int half = 0; half < 2; ++half) {
+        const double c = a + (2 * half + 1) * hw;
+        for (int i = 0; i < 32; ++i) {
+          const double t = c + hw * q.x[i];
+          const double wt = hw * q.w[i] * std::exp(t - Y);
+          const double sq = 1.0 / std::sqrt(X * X + t * t);
+          I0 += wt * sq;
+          I1 += wt * X * sq * sq * sq;
+        }
+      }
+      out.F = -eY * 0.5 * kPi * (struve_h0(X) + bessel_y0(X)) - I0;
+      out.F_X = -eY * (1.0 - 0.5 * kPi * (struve_h1(X) + bessel_y1(X))) + I1;
+    }
   } else {
     // X > Y: Gauss–Legendre on [0, Y] of e^{t}/√(X²+t²) and e^{t} X/(X²+t²)^{3/2}
     double I0 = 0.0, I1 = 0.0;

@@ -27,6 +27,8 @@
 // X > Y; the logarithm of J₀ = asinh(Y/X) is combined with that of Y₀ analytically so F is
 // accurate down to X = 0, where F = −e^{−Y} Ei(Y). H₀, H₁: power series for X ≤ 12, and
 // H_n − Y_n = (2 (X/2)ⁿ / (√π Γ(n+½))) ∫₀^∞ e^{−Xt} (1+t²)^{n−1/2} dt by Gauss–Laguerre above.
+// For large Y (≳ 65, where Yⁿ and n! overflow before the series converges) the finite integral
+// is taken scaled by e^{−Y}, by Gauss–Legendre on [Y − 40, Y].
 // Accuracy: ≤ 1e-9 relative to |F − iπ e^{−Y} J₀| over 0 ≤ X ≤ 100, 0 ≤ Y ≤ 20, measured
 // against direct quadrature of the defining integrals (tests/hydro/green_function_test.cpp).
 // Depth: infinite only (finite depth, John's series, is not implemented).

@@ -45,7 +45,7 @@
 // (the panel method integrates 1/r, 1/r₁ and 1/r₂ over its panels analytically).
 // Accuracy: ≤ 1e-6 relative to |Gw| (and the gradient to |∇Gw|) against a direct quadrature of
 // the defining integral written independently in tests/hydro/green_function_depth_test.cpp, over
-// 0 ≤ R/h ≤ 4, −1 ≤ z/h, ζ/h ≤ 0 (z + ζ ≤ −0.002h), 0.05 ≤ Kh ≤ 4π; measured numbers in
+// 0 ≤ R/h ≤ 4, −1 ≤ z/h, ζ/h ≤ 0 (z + ζ ≤ −0.002h), 0.05 ≤ Kh ≤ 40; measured numbers in
 // docs/validation.md ("Finite depth").
 #include <complex>
 #include <vector>

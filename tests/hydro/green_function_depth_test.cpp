@@ -144,14 +144,14 @@ Reference reference(double K, double h, double R, double z, double s) {
 double rel(cd a, cd b, double scale) { return std::abs(a - b) / scale; }
 
 // over the range the panel method uses: R/h 0–4 (both sides of the switch at h/2), z/h and
-// ζ/h from the seabed to just below the surface, Kh 0.05–4π
-TEST(FiniteDepthGreenFunction, MatchesDirectQuadratureOfTheDefiningIntegral) {
+// ζ/h from the seabed to just below the surface, the given Kh; returns the worst errors
+std::pair<double, double> check_against_quadrature(const std::vector<double>& khs) {
   const double h = 1.0;
   const std::vector<double> Rs{0.0, 0.02, 0.2, 0.49, 0.51, 4.0};
   const std::vector<std::pair<double, double>> zs{{-0.001, -0.001}, {-0.01, -0.2}, {-0.3, -0.3},
                                                   {-0.2, -1.0},     {-1.0, -1.0},  {-0.002, -0.99}};
   double worst = 0.0, worst_grad = 0.0;
-  for (double Kh : {0.05, 0.5, 2.0, 4.0 * kPi}) {
+  for (double Kh : khs) {
     const FiniteDepthGreen g(Kh / h, h);
     for (double R : Rs)
       for (auto [z, s] : zs) {
@@ -172,7 +172,19 @@ TEST(FiniteDepthGreenFunction, MatchesDirectQuadratureOfTheDefiningIntegral) {
                             << ", dzeta " << w.dG_dzeta << " vs " << ref.ds;
       }
   }
-  std::printf("finite-depth G: worst relative error %.2e (gradient %.2e)\n", worst, worst_grad);
+  return {worst, worst_grad};
+}
+
+TEST(FiniteDepthGreenFunction, MatchesDirectQuadratureOfTheDefiningIntegral) {
+  const auto [e, eg] = check_against_quadrature({0.05, 0.5, 2.0});
+  std::printf("finite-depth G, Kh 0.05-2: worst relative error %.2e (gradient %.2e)\n", e, eg);
+}
+
+// short waves over deep water: Kh 4π (two wavelengths) and 40, where the deep-water part's
+// Y = −K(z + ζ) reaches 80 (hydro/green_function.cpp's large-Y branch)
+TEST(FiniteDepthGreenFunction, MatchesDirectQuadratureAtShortWaves) {
+  const auto [e, eg] = check_against_quadrature({4.0 * kPi, 40.0});
+  std::printf("finite-depth G, Kh 4pi and 40: worst relative error %.2e (gradient %.2e)\n", e, eg);
 }
 
 TEST(FiniteDepthGreenFunction, InfiniteFrequencyLimitMatchesQuadrature) {
