@@ -449,7 +449,26 @@ hydro::Database read_wamit(const std::filesystem::path& f1, const WamitOptions& 
     t.name_eight_fixed = p.string();
     if (std::filesystem::is_regular_file(p)) t.eight_fixed = read_file(p);
   }
-  return parse_wamit(t, o);
+  hydro::Database db = parse_wamit(t, o);
+  // the water depth: HBOT, the first number of the second line of <stem>.pot when present
+  // (WAMIT's potential control file, as write_wamit writes it; ≤ 0 infinite), in ULEN
+  std::filesystem::path pot = f1;
+  pot.replace_extension(".pot");
+  if (std::filesystem::is_regular_file(pot)) {
+    std::istringstream in(read_file(pot));
+    std::string header, line2;
+    std::getline(in, header);
+    std::getline(in, line2);
+    std::istringstream l2(line2);
+    double hbot = 0.0;
+    if (!(l2 >> hbot) || !std::isfinite(hbot))
+      throw Error(pot.string() +
+                  ": line 2: HBOT: expected the water depth (a number, <= 0 "
+                  "infinite), got '" +
+                  line2 + "'");
+    if (hbot > 0.0) db.depth_m = hbot * o.ulen_m;
+  }
+  return db;
 }
 
 std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,

@@ -64,6 +64,7 @@ struct WamitTexts {
 hydro::Database parse_wamit(const WamitTexts& t, const WamitOptions& opts);
 
 /// Reads <stem>.1 (required) and <stem>.3, .3fk, .3sc, .hst, .8 and <stem>_fixed.8 when present
+/// (and the water depth HBOT from <stem>.pot's second line when present: > 0 sets depth_m)
 /// (the .8 files: PER β₁ β₂ I MOD PHA RE IM, unidirectional β₁ = β₂, modes 1, 2, 6, RE taken as
 /// F̄ / (ρ g A² Lᵏ), on the excitation files' frequencies and headings); path names the .1.
 hydro::Database read_wamit(const std::filesystem::path& file_1, const WamitOptions& opts);

@@ -117,6 +117,24 @@ TEST(PanelMethodDepthKey, TheDepthIsWrittenAsWamitHbot) {
   double hbot = 0.0;
   in >> hbot;
   EXPECT_EQ(hbot, -1.0);  // WAMIT's infinite depth
+  // and read back: the depth from bowl.pot (ULEN 2 written last: HBOT 1.5 × 2), deep from deep.pot
+  config::WamitOptions wo;
+  wo.ulen_m = 2.0;
+  EXPECT_NEAR(config::read_wamit(dir / "bowl.1", wo).depth_m, 3.0, 1e-9);
+  EXPECT_TRUE(std::isinf(config::read_wamit(dir / "deep.1", {}).depth_m));
+  // a malformed HBOT: one line naming the file, the line and the field
+  {
+    std::ofstream bad(dir / "deep.pot");
+    bad << "header\nabc HBOT\n";
+  }
+  try {
+    config::read_wamit(dir / "deep.1", {});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("deep.pot: line 2: HBOT"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
 }
 
 }  // namespace
