@@ -20,7 +20,6 @@
 #include "hydro/green_function.h"
 #include "hydro/green_function_depth.h"
 #include "hydro/interior_lid.h"
-#include "ocean/dispersion.h"
 
 // LAPACK through LAPACKE (Debian liblapacke on OpenBLAS) for the complex LU: std::complex as
 // its complex type (the layout LAPACKE documents for C++)
