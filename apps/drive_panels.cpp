@@ -159,7 +159,7 @@ void DrivePanels::chart(const char* label, const char* unit, const Strip& phys, 
 
 void DrivePanels::record_rect(const char* name) {
   const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
-  rects_.push_back({name, p.x, p.y, sz.x, sz.y});
+  rects_.push_back({name, p.x, p.y, sz.x, sz.y, !hide_});
 }
 
 const PanelRect* DrivePanels::prev(const char* name) const {
@@ -446,8 +446,13 @@ bool DrivePanels::draw(DriveSim& sim, const TelemetrySample& last, DriveUi& ui,
   rects_.clear();
   helm_panel(sim, last, ui, actions);
   const bool sea_changed = sea_panel(sim, ui, width_px);
+  // the panels placed from the others' measured sizes stay transparent while they settle
+  hide_ = frames_ < kLayoutFrames;
+  if (hide_) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, 0.0f);
   env_panel(sim, ui, width_px, height_px);
   vessels_panel(sim, ui, actions, width_px, height_px);
+  if (hide_) ImGui::PopStyleVar();
+  hide_ = false;
   ++frames_;
   if (ui.show_help) {
     ImGui::SetNextWindowPos(ImVec2(float(width_px) * 0.5f - 200.0f, 80), ImGuiCond_Appearing);

@@ -67,6 +67,7 @@ struct DriveUi {
 struct PanelRect {
   std::string name;
   float x = 0, y = 0, w = 0, h = 0;
+  bool shown = true;  ///< false while it is drawn transparent (placed, not yet settled)
   bool overlaps(const PanelRect& o) const {
     return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h;
   }
@@ -88,7 +89,8 @@ class DrivePanels {
   /// vessels). The panels are laid out from each other's measured sizes over the first
   /// frames (sea state top right, wind & current under it, vessels under that when there is
   /// room, else at the bottom left of wind & current), so none overlaps another; the user may
-  /// move them afterwards.
+  /// move them afterwards. Until then the two panels placed from others' sizes are drawn
+  /// transparent (shown false), so no frame shows them over another panel.
   const std::vector<PanelRect>& rects() const { return rects_; }
 
  private:
@@ -104,6 +106,7 @@ class DrivePanels {
   Strip heave_, gheave_, roll_, groll_, pitch_, gpitch_;
   std::vector<PanelRect> rects_, prev_;  // this frame's and the last frame's
   int frames_ = 0;                       // frames drawn (the layout is applied over the first)
+  bool hide_ = false;                    // the panel being drawn is transparent (settling)
   void record_rect(const char* name);
   const PanelRect* prev(const char* name) const;
 };

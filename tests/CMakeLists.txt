@@ -1,4 +1,5 @@
-# One test executable per *_test.cpp, mirrored by module folder. Labels come from a line
+# Test sources *_test.cpp, mirrored by module folder, built into one executable per module and
+# label set (below). Labels come from a line
 # in the file itself:   // ctest-labels: unit physics
 # (unit, physics, render, slow). The whole suite is discovered with gtest_discover_tests.
 find_package(GTest REQUIRED)
@@ -24,23 +25,46 @@ target_precompile_headers(seaway_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
   <algorithm> <cmath> <cstdio> <cstdlib> <filesystem> <fstream> <functional> <map> <memory>
   <sstream> <string> <vector>)
+# Group the files by module and label set; each group is one executable (linking ~190
+# executables, one per file, was a fifth of CI's build). A file that replaces the global
+# operator new (an allocation-counting test) keeps an executable of its own, so its allocator
+# counts only its own tests. The CTest names stay <module>.<Suite>.<Test>.
+set(test_groups "")
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   get_filename_component(module ${rel} DIRECTORY)
-  set(target ${module}_${name})
-  add_executable(${target} ${src})
-  add_dependencies(${target} seaway)  # CLI tests run the built binary
-  target_link_libraries(${target} PRIVATE seaway_apps GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE ${test_defs})
-  target_compile_options(${target} PRIVATE ${test_opts})
-  target_precompile_headers(${target} REUSE_FROM seaway_test_pch)
   file(STRINGS ${src} label_line REGEX "^// ctest-labels:" LIMIT_COUNT 1)
   set(labels unit)
   if(label_line)
     string(REGEX REPLACE "^// ctest-labels:[ ]*" "" labels "${label_line}")
     separate_arguments(labels)
   endif()
+  list(SORT labels)
+  list(REMOVE_DUPLICATES labels)
+  string(REPLACE ";" "_" label_key "${labels}")
+  file(STRINGS ${src} own_new REGEX "operator new\\(|counting_new[.]h" LIMIT_COUNT 1)
+  if(own_new)
+    set(group ${module}_${name})
+  else()
+    set(group ${module}_tests_${label_key})
+  endif()
+  if(NOT group IN_LIST test_groups)
+    list(APPEND test_groups ${group})
+    set(group_module_${group} ${module})
+    set(group_labels_${group} ${labels})
+  endif()
+  list(APPEND group_srcs_${group} ${src})
+endforeach()
+foreach(target ${test_groups})
+  set(module ${group_module_${target}})
+  set(labels ${group_labels_${target}})
+  add_executable(${target} ${group_srcs_${target}})
+  add_dependencies(${target} seaway)  # CLI tests run the built binary
+  target_link_libraries(${target} PRIVATE seaway_apps GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE ${test_defs})
+  target_compile_options(${target} PRIVATE ${test_opts})
+  target_precompile_headers(${target} REUSE_FROM seaway_test_pch)
   gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                        TEST_LIST ${target}_TESTS)
   # Labels are set by a script that ctest includes after the discovered tests (a list cannot

@@ -9,6 +9,8 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "apps/drive_panels.h"
 #include "apps/drive_sim.h"
@@ -17,7 +19,8 @@
 namespace seaway::apps {
 namespace {
 
-std::vector<PanelRect> layout(DriveSim& sim, int w, int h) {
+// the rectangles of every frame drawn, first to last
+std::vector<std::vector<PanelRect>> layout(DriveSim& sim, int w, int h) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
@@ -34,15 +37,36 @@ std::vector<PanelRect> layout(DriveSim& sim, int w, int h) {
   ui.status = "selected ship120";
   DrivePanels panels;
   DriveActions actions;
+  std::vector<std::vector<PanelRect>> frames;
   for (int f = 0; f < 12; ++f) {
     panels.push(sim.sample());
     ImGui::NewFrame();
     panels.draw(sim, sim.sample(), ui, actions, w, h);
     ImGui::Render();
+    frames.push_back(panels.rects());
   }
-  std::vector<PanelRect> r = panels.rects();
   ImGui::DestroyContext();
-  return r;
+  return frames;
+}
+
+// no frame shows a panel over another: the panels still settling are drawn transparent (the
+// first frames at 1280x720 showed Wind & current and Vessels over Sea state), and from the
+// seventh frame on every panel is shown
+void expect_no_frame_overlaps(const std::vector<std::vector<PanelRect>>& frames) {
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    const std::vector<PanelRect>& r = frames[f];
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (f >= 6) {
+        EXPECT_TRUE(r[i].shown) << r[i].name;
+      }
+      for (std::size_t j = i + 1; j < r.size(); ++j) {
+        if (r[i].shown && r[j].shown) {
+          EXPECT_FALSE(r[i].overlaps(r[j])) << r[i].name << " overlaps " << r[j].name;
+        }
+      }
+    }
+  }
 }
 
 void expect_apart(const std::vector<PanelRect>& r, int w, int h) {
@@ -69,13 +93,11 @@ void expect_apart(const std::vector<PanelRect>& r, int w, int h) {
 // one DriveSim (the default scenario) for both window sizes
 TEST(DrivePanelsLayout, NoPanelOverlapsAnotherAt960x600And1280x720) {
   DriveSim sim;
-  {
-    SCOPED_TRACE("960x600");
-    expect_apart(layout(sim, 960, 600), 960, 600);
-  }
-  {
-    SCOPED_TRACE("1280x720");
-    expect_apart(layout(sim, 1280, 720), 1280, 720);
+  for (const auto& [w, h] : {std::pair{960, 600}, std::pair{1280, 720}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const std::vector<std::vector<PanelRect>> frames = layout(sim, w, h);
+    expect_apart(frames.back(), w, h);
+    expect_no_frame_overlaps(frames);
   }
 }
 

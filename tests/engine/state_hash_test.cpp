@@ -2,7 +2,7 @@
 // Determinism: two worlds built alike give bit-identical states after N steps, and the hash
 // of that state is pinned. The pinned value is valid only for this binary (compiler, flags,
 // Eigen, Bullet, libm); when a deliberate physics change or a toolchain change moves it, run
-//   ./build/release/tests/engine_state_hash_test --gtest_filter=*Pinned*
+//   ./build/release/tests/engine_tests_physics --gtest_filter=*Pinned*
 // read the "actual" hash it prints and update kPinned below, saying why in the commit.
 #include "engine/state_hash.h"
 
