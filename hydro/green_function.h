@@ -39,6 +39,10 @@ struct DeepPV {
   double F = 0.0, F_X = 0.0, F_Y = 0.0;
 };
 DeepPV deep_pv(double X, double Y);
+/// The same by the formulas as first written (Struve functions by their series and integrals,
+/// 32 Gauss points on [0, Y]): deep_pv's fast path is checked against it (tests). About 3×
+/// slower.
+DeepPV deep_pv_reference(double X, double Y);
 
 /// The wave part of G and its derivatives in R and z (the source at depth ζ fixed), for
 /// K > 0, R ≥ 0, v = z + ζ ≤ 0 (not R = v = 0):
@@ -49,8 +53,12 @@ struct WaveGreen {
 };
 WaveGreen deep_wave_green(double K, double R, double v);
 
-/// Struve functions H₀, H₁ (exposed for tests).
+/// Struve functions H₀, H₁: Chebyshev tables fitted once to the series below x = 12 and to the
+/// integral forms to x = 60, the asymptotic series above (green_function.cpp); the _reference
+/// versions evaluate the series and integrals themselves (exposed for tests).
 double struve_h0(double x);
 double struve_h1(double x);
+double struve_h0_reference(double x);
+double struve_h1_reference(double x);
 
 }  // namespace seaway::hydro

@@ -124,6 +124,30 @@ TEST(GreenFunction, PrincipalValueMatchesQuadrature) {
   std::printf("green function: worst relative error F %.2e, F_X %.2e\n", worst, worst_x);
 }
 
+TEST(GreenFunction, FastPathIsTheReferenceFormulas) {
+  // deep_pv's tables (Struve functions) and shorter Gauss rules against the formulas as first
+  // written, on a dense grid over the panel method's range, both sides of each switch (X = Y,
+  // X = 3Y, Y = 2, 10, 20, X = 12, 60): relative to the complex wave term as above
+  double worst = 0.0, worst_h = 0.0;
+  for (int i = 0; i <= 400; ++i) {
+    const double x = 0.5 * i;  // 0 … 200
+    worst_h = std::max({worst_h, std::abs(struve_h0(x) - struve_h0_reference(x)),
+                        std::abs(struve_h1(x) - struve_h1_reference(x))});
+  }
+  for (double X = 0.0; X <= 120.0; X += (X < 2.0 ? 0.0371 : X < 20.0 ? 0.173 : 0.917))
+    for (double Y = 0.0; Y <= 30.0; Y += (Y < 2.5 ? 0.0419 : 0.331)) {
+      if (X == 0.0 && Y == 0.0) continue;
+      const DeepPV a = deep_pv(X, Y), b = deep_pv_reference(X, Y);
+      const double scale = std::hypot(b.F, kPi * std::exp(-Y) * std::cyl_bessel_j(0.0, X));
+      const double sx = std::hypot(b.F_X, kPi * std::exp(-Y) * std::cyl_bessel_j(1.0, X));
+      worst = std::max({worst, std::abs(a.F - b.F) / scale, std::abs(a.F_X - b.F_X) / sx});
+    }
+  std::printf("fast path against the reference: F, F_X %.2e (relative), H0, H1 %.2e\n", worst,
+              worst_h);
+  EXPECT_LT(worst_h, 1e-12);
+  EXPECT_LT(worst, 1e-10);
+}
+
 TEST(GreenFunction, ZeroRadiusIsExponentialIntegral) {
   // F(0, Y) = −e^{−Y} Ei(Y) (independent special function)
   for (double Y : {0.01, 0.5, 3.0, 15.0})
