@@ -26,7 +26,10 @@
 // n Jₙ = Y^{n−1} r₁ − (n−1) X² J_{n−2} (stable for X ≤ Y), and Gauss–Legendre quadrature for
 // X > Y; the logarithm of J₀ = asinh(Y/X) is combined with that of Y₀ analytically so F is
 // accurate down to X = 0, where F = −e^{−Y} Ei(Y). H₀, H₁: power series for X ≤ 12, and
-// H_n − Y_n = (2 (X/2)ⁿ / (√π Γ(n+½))) ∫₀^∞ e^{−Xt} (1+t²)^{n−1/2} dt by Gauss–Laguerre above.
+// H_n − Y_n = (2 (X/2)ⁿ / (√π Γ(n+½))) ∫₀^∞ e^{−Xt} (1+t²)^{n−1/2} dt by Gauss–Laguerre above;
+// the evaluations use Chebyshev tables fitted once to those (to X = 60, the asymptotic series
+// above) and Gauss rules on [0, Y] of 8–32 points chosen by their error bound: within 1.1e-11
+// of the formulas themselves (deep_pv_reference), at half the cost (docs/benchmarks.md).
 // Accuracy: ≤ 1e-9 relative to |F − iπ e^{−Y} J₀| over 0 ≤ X ≤ 100, 0 ≤ Y ≤ 20, measured
 // against direct quadrature of the defining integrals (tests/hydro/green_function_test.cpp).
 // Depth: infinite only (finite depth, John's series, is not implemented).
