@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -44,6 +45,62 @@ void GreenFunction_deep_wave_green(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(GreenFunction_deep_wave_green)->Name("GreenFunction/deep_wave_green_X0-6_Y0-6");
+
+// The goal case's range (bench/panel_method_bench.cpp: a Wigley-form ship L 100 m, B 10 m,
+// T 6.25 m at ω 0.2–2 rad/s): pairs of points on its wetted box, X = KR to 41, Y = −K(z+ζ) to
+// 5; the formulas as first written (deep_pv_reference) are the baseline of the fast path here.
+std::vector<std::array<double, 3>> ship_points() {
+  std::vector<std::array<double, 3>> p;  // K, R, v
+  unsigned h = 12345u;
+  const auto u = [&h]() {
+    h = h * 1664525u + 1013904223u;
+    return double(h >> 8) / 16777216.0;
+  };
+  for (int f = 0; f < 26; ++f) {
+    const double w = 0.2 + 1.8 * f / 25.0, K = w * w / 9.81;
+    for (int i = 0; i < 256; ++i) {
+      const double dx = 100.0 * (u() - u()), dy = 10.0 * (u() - u());
+      p.push_back({K, std::sqrt(dx * dx + dy * dy), -6.25 * (u() + u())});
+    }
+  }
+  return p;
+}
+
+void GreenFunction_ship_reference(benchmark::State& st) {
+  const auto p = ship_points();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const auto& q = p[k];
+    benchmark::DoNotOptimize(deep_pv_reference(q[0] * q[1], -q[0] * q[2]));
+    k = (k + 1) % p.size();
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(GreenFunction_ship_reference)->Name("GreenFunctionShip/baseline_deep_pv_reference");
+
+void GreenFunction_ship_fast(benchmark::State& st) {
+  const auto p = ship_points();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const auto& q = p[k];
+    benchmark::DoNotOptimize(deep_pv(q[0] * q[1], -q[0] * q[2]));
+    k = (k + 1) % p.size();
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(GreenFunction_ship_fast)->Name("GreenFunctionShip/deep_pv");
+
+void GreenFunction_ship_wave_green(benchmark::State& st) {
+  const auto p = ship_points();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const auto& q = p[k];
+    benchmark::DoNotOptimize(deep_wave_green(q[0], q[1], q[2]));
+    k = (k + 1) % p.size();
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(GreenFunction_ship_wave_green)->Name("GreenFunctionShip/deep_wave_green");
 
 void PanelLU_baseline_complex_gemm_1000(benchmark::State& st) {
   using M = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic>;
