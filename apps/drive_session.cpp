@@ -182,9 +182,12 @@ DriveSummary DriveSession::Impl::frame_loop() {
   int interrupted = 0;
   record();
   loop.restart(sim);
-  while (!ctx.should_close() && !actions.quit) {
+  while (!ctx.should_close()) {
     ctx.poll_events();
     if ((interrupted = interrupt_signal()) != 0) break;
+    // Esc / Q (the keys arrive in poll_events; the actions are cleared each frame below, so
+    // the quit is taken here — it was lost and the keys did nothing)
+    if (actions.quit) break;
     const auto now = Clock::now();
     const double wall_dt = std::min(0.25, std::chrono::duration<double>(now - last_frame).count());
     last_frame = now;

@@ -171,7 +171,7 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
     const std::string out = (d / "drive.log").string();
     std::freopen(out.c_str(), "w", stderr);
     ::execl(SEAWAY_BINARY, SEAWAY_BINARY, "drive", "--sea-file", (d / "sea.json").c_str(), "--size",
-            "800x600", "--msaa", "0", "--time-scale", "8", "--duration", "26", "--telemetry",
+            "800x600", "--msaa", "0", "--time-scale", "8", "--duration", "120", "--telemetry",
             csv.c_str(), "--screenshot", (d / "shot.png").c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
@@ -196,6 +196,10 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
     sh(xd + "key Up");
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     sh(xd + "key Tab");
+    // Q quits: the session ends after the keys however long the window took to appear on a
+    // loaded machine (--duration is only the bound; it ended a fixed 26 s in, and so flaked)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    sh(xd + "key q");
   }
   int st = 0;
   for (int i = 0; i < 400 && ::waitpid(pid, &st, WNOHANG) == 0; ++i)
@@ -203,7 +207,7 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
   if (::waitpid(pid, &st, WNOHANG) == 0) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &st, 0);
-    FAIL() << "seaway drive did not quit after --duration";
+    FAIL() << "seaway drive did not quit on Q";
   }
   const std::string log = testing::slurp((d / "drive.log").string());
   ASSERT_EQ(found, 0) << "no 'seaway drive' window appeared: " << log;
@@ -307,7 +311,7 @@ TEST(DriveCli, WindAndCurrentKeysUnderXvfbChangeAndShowThem) {
   if (::waitpid(pid, &st, WNOHANG) == 0) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &st, 0);
-    FAIL() << "seaway drive did not quit after --duration";
+    FAIL() << "seaway drive did not quit on Q";
   }
   const std::string log = testing::slurp((d / "drive.log").string());
   ASSERT_EQ(found, 0) << "no 'seaway drive' window appeared: " << log;
