@@ -133,9 +133,12 @@ ScatterStudy run_scatter_study(const ScatterRequest& req) {
     if (c.physics) ++st.physics_done;
     if (s.signal != 0) {
       st.signal = s.signal;
-      st.notes.push_back("interrupted in the cell Hs " + std::to_string(c.cell.hs_m) + " m, Tp " +
-                         std::to_string(c.cell.tp_s) + " s: the physics of " +
-                         std::to_string(n - k - 1) + " more cells not run");
+      char b[160];
+      std::snprintf(
+          b, sizeof b,
+          "interrupted in the cell Hs %g m, Tp %g s: the physics of %zu more cells not run",
+          c.cell.hs_m, c.cell.tp_s, std::size_t(n - k - 1));
+      st.notes.push_back(b);
       break;
     }
   }
