@@ -26,12 +26,16 @@
 // n Jₙ = Y^{n−1} r₁ − (n−1) X² J_{n−2} (stable for X ≤ Y), and Gauss–Legendre quadrature for
 // X > Y; the logarithm of J₀ = asinh(Y/X) is combined with that of Y₀ analytically so F is
 // accurate down to X = 0, where F = −e^{−Y} Ei(Y). H₀, H₁: power series for X ≤ 12, and
-// H_n − Y_n = (2 (X/2)ⁿ / (√π Γ(n+½))) ∫₀^∞ e^{−Xt} (1+t²)^{n−1/2} dt by Gauss–Laguerre above.
+// H_n − Y_n = (2 (X/2)ⁿ / (√π Γ(n+½))) ∫₀^∞ e^{−Xt} (1+t²)^{n−1/2} dt by Gauss–Laguerre above;
+// the evaluations use Chebyshev tables fitted once to those (to X = 60, the asymptotic series
+// above) and Gauss rules on [0, Y] of 8–32 points chosen by their error bound: within 1.1e-11
+// of the formulas themselves (deep_pv_reference), at half the cost (docs/benchmarks.md).
 // For large Y (≳ 65, where Yⁿ and n! overflow before the series converges) the finite integral
 // is taken scaled by e^{−Y}, by Gauss–Legendre on [Y − 40, Y].
 // Accuracy: ≤ 1e-9 relative to |F − iπ e^{−Y} J₀| over 0 ≤ X ≤ 100, 0 ≤ Y ≤ 20, measured
 // against direct quadrature of the defining integrals (tests/hydro/green_function_test.cpp).
-// Depth: infinite only (finite depth, John's series, is not implemented).
+// Depth: infinite here; finite depth (John's series and this function plus a remainder) is
+// hydro/green_function_depth.h.
 #include <complex>
 
 namespace seaway::hydro {
@@ -41,6 +45,10 @@ struct DeepPV {
   double F = 0.0, F_X = 0.0, F_Y = 0.0;
 };
 DeepPV deep_pv(double X, double Y);
+/// The same by the formulas as first written (Struve functions by their series and integrals,
+/// 32 Gauss points on [0, Y]): deep_pv's fast path is checked against it (tests). About 3×
+/// slower.
+DeepPV deep_pv_reference(double X, double Y);
 
 /// The wave part of G and its derivatives in R and z (the source at depth ζ fixed), for
 /// K > 0, R ≥ 0, v = z + ζ ≤ 0 (not R = v = 0):
@@ -51,8 +59,12 @@ struct WaveGreen {
 };
 WaveGreen deep_wave_green(double K, double R, double v);
 
-/// Struve functions H₀, H₁ (exposed for tests).
+/// Struve functions H₀, H₁: Chebyshev tables fitted once to the series below x = 12 and to the
+/// integral forms to x = 60, the asymptotic series above (green_function.cpp); the _reference
+/// versions evaluate the series and integrals themselves (exposed for tests).
 double struve_h0(double x);
 double struve_h1(double x);
+double struve_h0_reference(double x);
+double struve_h1_reference(double x);
 
 }  // namespace seaway::hydro
