@@ -130,27 +130,52 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = r.omegas_rad_s[iw], K = w * w / g;
     const Eigen::MatrixXcd& phi = r.body_potentials[iw];
-    // E(θ, panel) averaged over the panel (9 points: the centroids of its 3×3 sub-triangles;
-    // φ and ∂φ/∂n are constant on it, E is not: K × panel size reaches 1 at the waterline),
-    // and ∂E/∂n, ∂E/∂θ, for the Kochin function
-    Eigen::MatrixXcd E(nt, Nb), En(nt, Nb), Et(nt, Nb);
-    for (int t = 0; t < nt; ++t) {
-      const double th = 2.0 * kPi * t / nt, ct = std::cos(th), st = std::sin(th);
+    // The Kochin function H(θ) = ∫ (∂φ_D/∂n E − φ_D ∂E/∂n) dS panel by panel with the 9-point
+    // rule (the centroids q of the 3×3 sub-triangles): K × panel size reaches 1 at the waterline,
+    // where φ_D, ∂φ_D/∂n and E all vary like e^{Kz} across a panel, so the centroid value of φ
+    // or ∂φ/∂n times the panel mean of E misses the panel mean of the product by
+    // ≈ (Kh)²/12 (−8 % at Kh = 1): that error was the far field's (−12.7 % at ka 2 on 504
+    // panels). Here φ_D is linear on the panel, φ_D(c) + ∇_t φ_D · (q − c) (the near field's
+    // least-squares gradient), and ∂φ_D/∂n is the exact boundary condition at q:
+    // −∂φ_I/∂n(q) + Σ_j iωξ_j n_j(q). Per θ and panel the moments e0 = mean E(q), e1 = mean
+    // (q − c) E(q); the incident part −∫ ∂φ_I/∂n E dS exactly at every q, per heading.
+    const double dth = 2.0 * kPi / nt;
+    Eigen::MatrixXcd E0(nt, Nb), Hinc(nt, nb);
+    std::vector<V3c> E1(std::size_t(nt) * Nb);
+    // the incident normal derivative at the quadrature points × area / 9, per heading
+    Eigen::MatrixXcd Dq(9 * Nb, nb);
+    for (std::size_t h = 0; h < nb; ++h) {
+      const double cb = std::cos(r.headings_rad[h]), sb = std::sin(r.headings_rad[h]);
       for (std::size_t i = 0; i < Nb; ++i) {
-        cd e = 0.0, et = 0.0;
-        for (const V3& q : geo.q[i]) {
+        const cd kn = cd(K * geo.n[i].z(), -K * (geo.n[i].x() * cb + geo.n[i].y() * sb));
+        for (int k = 0; k < 9; ++k) {
+          const V3& q = geo.q[i][k];
           const V3 x = q - r.ref_W;
-          const cd eq = std::exp(cd(K * q.z(), K * (x.x() * ct + x.y() * st)));
-          e += eq;
-          et += eq * cd(0.0, K * (-x.x() * st + x.y() * ct));
+          Dq(9 * i + k, h) = cd(0.0, g / w) *
+                             std::exp(cd(K * q.z(), -K * (x.x() * cb + x.y() * sb))) * kn *
+                             geo.area[i] / 9.0;
         }
-        e /= 9.0;
-        et /= 9.0;
-        E(t, i) = e;
-        // ∂E/∂n = E (K n_z + iK(n_x cos θ + n_y sin θ)) (n constant on the panel)
-        En(t, i) = e * cd(K * geo.n[i].z(), K * (geo.n[i].x() * ct + geo.n[i].y() * st));
-        // ∂/∂θ of ∂E/∂n
-        Et(t, i) = et;
+      }
+    }
+    {
+      Eigen::RowVectorXcd eq(9 * Nb);
+      for (int t = 0; t < nt; ++t) {
+        const double th = dth * t, ct = std::cos(th), st = std::sin(th);
+        for (std::size_t i = 0; i < Nb; ++i) {
+          cd e0 = 0.0;
+          V3c e1 = V3c::Zero();
+          for (int k = 0; k < 9; ++k) {
+            const V3& q = geo.q[i][k];
+            const V3 x = q - r.ref_W;
+            const cd e = std::exp(cd(K * q.z(), K * (x.x() * ct + x.y() * st)));
+            eq(9 * i + k) = e;
+            e0 += e;
+            e1 += e * (q - geo.c[i]).cast<cd>();
+          }
+          E0(t, i) = e0 / 9.0;
+          E1[std::size_t(t) * Nb + i] = e1 / 9.0;
+        }
+        Hinc.row(t) = eq * Dq;
       }
     }
     // radiation coefficients from the potentials: A − (i/ω) B = −ρ ∫ φ_j n_k dS
@@ -202,41 +227,71 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         }
         // --- far field (Maruo 1960, Newman 1967) ---
         const cd ff = (w / g) * std::sqrt(K / (2.0 * kPi)) * std::exp(cd(0.0, kPi / 4));
+        // per panel: the normal velocity of the motion at the centroid and of the rotation
+        // across the panel, and the tangential gradient of φ_D
+        std::vector<cd> un(Nb);
+        std::vector<V3c> grad(Nb);
+        const V3c urot = cd(0.0, w) * V3c(xi[3], xi[4], xi[5]);
+        for (std::size_t i = 0; i < Nb; ++i) {
+          cd s = 0.0;
+          for (int j = 0; j < 6; ++j) s += cd(0.0, w) * xi[j] * geo.gn[i][j];
+          un[i] = s;
+          grad[i] = tangential_gradient(geo, phD, i);
+        }
+        // the panel sum of H at one direction from the moments e0, e1 (the incident part apart)
+        auto kochin = [&](double ct, double st, std::size_t i, const cd& e0, const V3c& e1) {
+          const V3 n = geo.n[i];
+          const cd kap = cd(K * n.z(), K * (n.x() * ct + n.y() * st));
+          // Σ u_rot · ((q − c) × n) E(q) / 9 = u_rot · (e1 × n)
+          const V3c e1n(e1.y() * n.z() - e1.z() * n.y(), e1.z() * n.x() - e1.x() * n.z(),
+                        e1.x() * n.y() - e1.y() * n.x());
+          const cd dn = un[i] * e0 + urot.cwiseProduct(e1n).sum();
+          const cd ph = phD(i) * e0 + grad[i].cwiseProduct(e1).sum();
+          return (dn - kap * ph) * geo.area[i];
+        };
         Eigen::VectorXcd f(nt), fp(nt);
         for (int t = 0; t < nt; ++t) {
-          cd H = 0.0, Hp = 0.0;
-          for (std::size_t i = 0; i < Nb; ++i) {
-            H += (dnD(i) * E(t, i) - phD(i) * En(t, i)) * geo.area[i];
-            // ∂/∂θ of E and of ∂E/∂n = E (K n_z + iK(n_x cos θ + n_y sin θ))
-            const double th = 2.0 * kPi * t / nt;
-            const cd q = cd(K * geo.n[i].z(),
-                            K * (geo.n[i].x() * std::cos(th) + geo.n[i].y() * std::sin(th)));
-            const cd dEn =
-                Et(t, i) * q +
-                E(t, i) * cd(0.0, K * (-geo.n[i].x() * std::sin(th) + geo.n[i].y() * std::cos(th)));
-            Hp += (dnD(i) * Et(t, i) - phD(i) * dEn) * geo.area[i];
-          }
+          const double th = dth * t, ct = std::cos(th), st = std::sin(th);
+          cd H = -Hinc(t, h);
+          for (std::size_t i = 0; i < Nb; ++i)
+            H += kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i]);
           f(t) = ff * H;
-          fp(t) = ff * Hp;
         }
-        // f(β) and f′(β): the same sums at θ = β
-        cd Hb = 0.0, Hbp = 0.0;
+        // f(β) the same sums at θ = β; f′ (for the yaw moment) by differentiating the
+        // trigonometric interpolant of f on the θ grid (f is smooth and periodic; its harmonics
+        // reach about K × the body's radius, far below nt/2)
+        cd Hb = 0.0;
         for (std::size_t i = 0; i < Nb; ++i) {
-          cd e = 0.0, et = 0.0;
-          for (const V3& qp : geo.q[i]) {
+          cd e0 = 0.0, ei = 0.0;
+          V3c e1 = V3c::Zero();
+          for (int k = 0; k < 9; ++k) {
+            const V3& qp = geo.q[i][k];
             const V3 x = qp - r.ref_W;
             const cd eq = std::exp(cd(K * qp.z(), K * (x.x() * cb + x.y() * sb)));
-            e += eq / 9.0;
-            et += eq * cd(0.0, K * (-x.x() * sb + x.y() * cb)) / 9.0;
+            e0 += eq / 9.0;
+            e1 += eq * (qp - geo.c[i]).cast<cd>() / 9.0;
+            ei += eq * Dq(9 * i + k, h);
           }
-          const cd q = cd(K * geo.n[i].z(), K * (geo.n[i].x() * cb + geo.n[i].y() * sb));
-          const cd qt = cd(0.0, K * (-geo.n[i].x() * sb + geo.n[i].y() * cb));
-          Hb += (dnD(i) * e - phD(i) * e * q) * geo.area[i];
-          Hbp += (dnD(i) * et - phD(i) * (et * q + e * qt)) * geo.area[i];
+          Hb += kochin(cb, sb, i, e0, e1) - ei;
         }
-        const cd fb = ff * Hb, fbp = ff * Hbp;
+        Eigen::VectorXcd cm(nt);  // c_m, m = 0 … nt−1 (m > nt/2 stands for m − nt)
+        for (int m = 0; m < nt; ++m) {
+          cd s = 0.0;
+          for (int t = 0; t < nt; ++t) s += f(t) * std::exp(cd(0.0, -dth * ((m * t) % nt)));
+          cm(m) = s / double(nt);
+        }
+        auto fprime = [&](double th) {
+          cd s = 0.0;
+          for (int m = 1; m < nt; ++m) {
+            if (2 * m == nt) continue;  // the Nyquist term has no derivative
+            const int mm = 2 * m < nt ? m : m - nt;
+            s += cd(0.0, mm) * cm(m) * std::exp(cd(0.0, mm * th));
+          }
+          return s;
+        };
+        for (int t = 0; t < nt; ++t) fp(t) = fprime(dth * t);
+        const cd fb = ff * Hb, fbp = fprime(beta);
         double I2 = 0.0, I2c = 0.0, I2s = 0.0, Im = 0.0;
-        const double dth = 2.0 * kPi / nt;
         for (int t = 0; t < nt; ++t) {
           const double th = dth * t, a2 = std::norm(f(t));
           I2 += a2 * dth;

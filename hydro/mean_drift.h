@@ -24,6 +24,8 @@
 // Energy conservation (no damping but radiation) makes ∫|f|² dθ + 2√(2π/K) Re(e^{−iπ/4} f(β))
 // vanish (the optical theorem); its size relative to ∫|f|² is reported as a check, and with it
 // F_x = (ρg/4) ∫|f|² (cos β − cos θ) dθ, the form Newman (1967) gives.
+// H(θ) by 9 points per panel, φ_D linear on it (φ_D(c) + ∇_t φ_D · (q − c), the gradient below)
+// and ∂φ_D/∂n exact at each point; f′(θ) from f's trigonometric interpolant on the θ grid.
 //
 // Near field (Pinkster 1980, "Low frequency second order wave exciting forces on floating
 // structures", thesis TU Delft, ch. 3; Pinkster & van Oortmerssen 1977), all six components:

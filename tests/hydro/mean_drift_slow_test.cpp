@@ -30,7 +30,14 @@ constexpr double kRho = 1025.0, kG = 9.81;
 // 1954, Havelock 1940)
 using seaway::testing::cylinder_drift_analytic;
 
-buoyancy::TriMesh cylinder_W(double a, double draft, int segments, int levels, int rings) {
+// The vertical cylinder at draft `draft`, `levels` panels from the waterline to the bottom
+// graded towards the waterline: the level boundaries z_j = −T (j/levels)^grading (grading 1:
+// uniform). The wave field and the drift's integrands decay like e^{Kz} and e^{2Kz}: with
+// uniform levels of 0.5 m at ka 2 (K h = 1) the waterline panels cannot resolve them (the far
+// field was −9.5 % there); quadratic grading makes the top panel T/levels² (K h = 0.06 at ka 2)
+// and puts the coarse panels where nothing is left of the wave.
+buoyancy::TriMesh cylinder_W(double a, double draft, int segments, int levels, int rings,
+                             double grading = 1.0) {
   buoyancy::CylinderParams p;
   p.radius_m = a;
   p.height_m = draft + draft / levels * 2;  // two levels above the waterline
@@ -39,6 +46,10 @@ buoyancy::TriMesh cylinder_W(double a, double draft, int segments, int levels, i
   p.rings = rings;
   buoyancy::TriMesh m = buoyancy::make_cylinder(p);
   buoyancy::transform_mesh(m, 1.0, Eigen::Vector3d(0, 0, -draft));
+  // a monotone map of z on the wall (the wall stays a wall; the bottom and the part above the
+  // waterline do not move)
+  for (auto& v : m.vertices)
+    if (v.z() < 0.0 && v.z() > -draft) v.z() = -draft * std::pow(-v.z() / draft, grading);
   return m;
 }
 
@@ -63,16 +74,17 @@ TEST(MeanDrift, FixedDeepCylinderAgainstMacCamyFuchs) {
   for (double ka : kas) o.omegas_rad_s.push_back(std::sqrt(ka / a * kG));
   o.headings_rad = {0.0, kPi / 3};
   const PanelResult r =
-      solve_panel_method(cylinder_W(a, T, 24, 8, 3), Eigen::Vector3d::Zero(), o, "cyl");
+      solve_panel_method(cylinder_W(a, T, 24, 12, 3, 2.0), Eigen::Vector3d::Zero(), o, "cyl");
   MeanDriftOptions d;
   const MeanDrift md = mean_drift(drift_input(r, o), d, "cyl");
   std::printf("cylinder: %zu panels, lid %zu, solve %.2f s\n", r.panels, r.lid_panels,
               r.assembly_s + r.solve_s);
-  // measured on this 504-panel mesh (24 segments, 8 levels to 4 m; docs/validation.md §6c):
-  // far field −4.2 % (ka 1), −12.7 % (ka 2); near field −2.4 %, −2.4 %. On 1160 panels (40 × 12):
-  // far −2.0 %, −6.3 %, near −1.7 %, −2.0 % — the far field converges as 1/N, the 2 % goal is met
-  // at ka 1 only. The tolerances are those errors with a margin, not the goal.
-  const double tol_far[2] = {0.06, 0.15}, tol_near[2] = {0.035, 0.035};
+  // measured on this 696-panel mesh (24 segments, 12 levels graded quadratically to 4 m;
+  // docs/validation.md §6d): far field −0.67 % (ka 1), −0.98 % (ka 2); near field −0.92 %,
+  // −0.06 %. (On 24 × 8 uniform levels, 504 panels, the far field was −2.5 % and −9.5 %: the
+  // waterline panels' height, K h = 1 at ka 2, not the panel count.) The tolerances are the
+  // largest measured error with a margin of 0.5 %, inside the 2 % goal.
+  const double tol_far[2] = {0.015, 0.015}, tol_near[2] = {0.015, 0.015};
   for (std::size_t h = 0; h < o.headings_rad.size(); ++h)
     for (std::size_t i = 0; i < kas.size(); ++i) {
       const double ref = cylinder_drift_analytic(kas[i], a);
@@ -126,7 +138,7 @@ TEST(MeanDrift, FixedBoxTendsToFullReflection) {
         KB[i], -F[0] / full, -N[0] / full, F[1], F[5], N[1], N[5], md.fixed.energy_residual[0][i]);
     // head seas: the waves travel to −x, the drift pushes the box that way
     EXPECT_LT(F[0], 0.0);
-    // measured (256 panels): far 0.13, 0.85, 1.06, 0.90; near 0.17, 0.85, 1.14, 1.00 of ½ρgB at
+    // measured (256 panels): far 0.13, 0.86, 1.08, 0.98; near 0.17, 0.85, 1.14, 1.00 of ½ρgB at
     // KB 1, 2, 4, 8 — rising to KB 4, then about full reflection (edge diffraction of the short
     // box and 6 panels per wavelength at KB 8 keep it from being exact)
     if (KB[i] <= 4.0) {
