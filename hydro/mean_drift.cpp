@@ -99,6 +99,14 @@ Geo geometry(const DriftInput& r) {
   return g;
 }
 
+// a × b for complex vectors, unconjugated: Eigen's cross() conjugates its result for complex
+// scalars (Eigen/src/Geometry/OrthoMethods.h: (a + ib) × (c + id) = (a×c − b×d) − i(a×d + b×c)),
+// which turned the rotation's displacement α × (x − x_ref) into its conjugate.
+V3c cross_c(const V3c& a, const V3c& b) {
+  return V3c(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
+             a.x() * b.y() - a.y() * b.x());
+}
+
 // the tangential gradient of the panel values φ at panel i
 V3c tangential_gradient(const Geo& g, const Eigen::VectorXcd& phi, std::size_t i) {
   V3c out = V3c::Zero();
@@ -328,7 +336,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           // II: ¼ρ |∇φ|² n
           add(geo.c[i], 0.25 * rho * q2 * geo.area[i] * geo.n[i]);
           // III: ½ρ Re{X · conj(iω∇φ)} n
-          const V3c Xd = xt + al.cross((geo.c[i] - r.ref_W).cast<cd>());
+          const V3c Xd = xt + cross_c(al, (geo.c[i] - r.ref_W).cast<cd>());
           // (Eigen: a.dot(b) = Σ conj(a_k) b_k, so conj(xg) = Σ X_k conj(iω∇φ_k))
           const cd xg = Xd.dot(cd(0.0, w) * gp);
           add(geo.c[i], 0.5 * rho * std::conj(xg).real() * geo.area[i] * geo.n[i]);
@@ -341,7 +349,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
               cd(0.0, g / w) * std::exp(cd(K * s.mid.z(), -K * (x.x() * cb + x.y() * sb)));
           const cd pD = phD(i) + (s.mid - geo.c[i]).cast<cd>().dot(gradD[i]);
           const cd zeta = cd(0.0, -w / g) * (pI + pD);
-          const cd X3 = xt.z() + (al.cross(x.cast<cd>())).z();
+          const cd X3 = xt.z() + cross_c(al, x.cast<cd>()).z();
           const V3 nh(geo.n[i].x(), geo.n[i].y(), 0.0);
           if (nh.norm() < 1e-9) continue;
           add(s.mid, -0.25 * rho * g * std::norm(zeta - X3) * s.len * geo.n[i] / nh.norm());
@@ -350,8 +358,8 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         if (cond == 1) {
           const Vector6c W1 = -w * w * d.mass.cast<cd>() * xi;
           const V3c F1 = W1.head<3>(), M1 = W1.tail<3>();
-          Fn.head<3>() += 0.5 * al.cross(F1.conjugate()).real();
-          Fn.tail<3>() += 0.5 * al.cross(M1.conjugate()).real();
+          Fn.head<3>() += 0.5 * cross_c(al, F1.conjugate()).real();
+          Fn.tail<3>() += 0.5 * cross_c(al, M1.conjugate()).real();
         }
         T.near_field[h][iw] = Fn;
       }

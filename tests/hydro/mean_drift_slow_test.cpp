@@ -152,15 +152,23 @@ TEST(MeanDrift, FixedBoxTendsToFullReflection) {
   }
 }
 
-// The bundled panel-method hemisphere (R 5 m, 480 panels) held fixed: far field (momentum)
-// against near field (pressure), beam and head seas (measured within 0.6 %). Floating freely: the
-// far field obeys the optical theorem and vanishes in long waves, where the body follows the
-// water. (The free body's near field does NOT agree with its far field — measured +2600 % at
-// 1.3 rad/s: an open defect, docs/physics.md "Mean drift"; printed here, not asserted.)
-TEST(MeanDrift, HemisphereFarFieldAgreesWithNearFieldFixed) {
+// The bundled panel-method hemisphere (R 5 m, 480 panels), fixed and floating freely, beam and
+// head seas: far field (momentum) against near field (pressure). Fixed: measured within 1.2 % up
+// to 1.5 rad/s (ka 1.15), 2.2 / 3.4 % at 1.7 / 2.0 rad/s (ka 1.5 / 2, where the 1 m waterline
+// panels have K h 0.3–0.4: docs/physics.md "Kochin integrals on the panels"). Free: the same two
+// discretisations of the same mean force with the body's radiation added, so they can agree no
+// better than the fixed body's on the same mesh: asserted |near − far| ≤ the fixed body's
+// |near − far| at that ω + 1 % of the larger drift (the free drift near the heave and pitch
+// resonances, 1.3–1.7 rad/s, is the small sum of terms of ±50 000 N/m², so that 1 % is of the
+// terms' scale, not of a tolerance). Measured: −0.4 % at 1.3, +0.8 / +2.4 / +2.4 % at 1.5 / 1.7
+// / 2.0 rad/s. (Before valid25 the free near field was +2600 % at 1.3 rad/s: Eigen's complex
+// cross product conjugates, which turned α × (x − G) into its conjugate; hydro/mean_drift.cpp.)
+// The free far field obeys the optical theorem and vanishes in long waves, where the body follows
+// the water.
+TEST(MeanDrift, HemisphereFarFieldAgreesWithNearFieldFixedAndFree) {
   const buoyancy::Hull hull = config::load_hull("hemisphere_panel");
   PanelMethodOptions o;
-  o.omegas_rad_s = {0.7, 1.0, 1.3};
+  o.omegas_rad_s = {0.7, 1.0, 1.3, 1.5, 1.7, 2.0};
   o.headings_rad = {kPi / 2, kPi};
   o.zero_frequency = o.infinite_frequency = false;
   const Database db = panel_method(hull, o);
@@ -174,12 +182,15 @@ TEST(MeanDrift, HemisphereFarFieldAgreesWithNearFieldFixed) {
       const double fx = along(sd.drift_far_field_fixed[h][i]),
                    nx = along(sd.drift_near_field_fixed[h][i]);
       std::printf(
-          "hemisphere w %.2f beta %.0f: fixed far %.1f near %.1f (%+.2f%%)  free far %.1f (near "
-          "%.1f, not asserted)\n",
-          o.omegas_rad_s[i], b * 180 / kPi, fx, nx, 100 * (nx / fx - 1), ff, nf);
+          "hemisphere w %.2f beta %.0f: fixed far %.1f near %.1f (%+.2f%%)  free far %.1f near "
+          "%.1f (%+.2f%%)\n",
+          o.omegas_rad_s[i], b * 180 / kPi, fx, nx, 100 * (nx / fx - 1), ff, nf,
+          100 * (nf / ff - 1));
       EXPECT_GT(fx, 0.0);
-      EXPECT_NEAR(nx, fx, 0.02 * fx);
+      EXPECT_NEAR(nx, fx, (o.omegas_rad_s[i] <= 1.5 ? 0.02 : 0.04) * fx);
       EXPECT_GE(ff, -1e-3 * fx);
+      EXPECT_NEAR(nf, ff, std::abs(nx - fx) + 0.01 * std::max(std::abs(fx), std::abs(ff)))
+          << "free body, w " << o.omegas_rad_s[i];
     }
   // long waves (ka 0.25): the free body moves with the wave and scatters almost nothing
   EXPECT_LT(std::abs(sd.drift_far_field[1][0][0]),
