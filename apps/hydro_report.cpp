@@ -159,8 +159,8 @@ std::vector<GnuplotScript> hydro_plots(const HydroStudy& st, const std::string& 
     for (std::size_t h = 0; h < db.headings_rad.size(); ++h)
       if (std::abs(db.headings_rad[h] - M_PI) < std::abs(db.headings_rad[hh] - M_PI)) hh = h;
     std::vector<std::vector<double>> rows;
-    // the free body's near field is left out: it does not agree with its far field (an open
-    // defect, docs/validation.md §6d), so it is neither drawn nor exported
+    // the free body's near field is left out: it lacks Pinkster's term V in heave, roll and
+    // pitch (docs/physics.md "Mean drift"), so it is neither drawn nor exported
     const std::vector<std::vector<std::vector<Vector6d>>> tabs = {
         sd.drift_far_field, sd.drift_far_field_fixed, sd.drift_near_field_fixed};
     for (std::size_t k = 0; k < db.excitation_omegas_rad_s.size(); ++k) {

@@ -565,8 +565,8 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     write_file_atomic(p, os.str());
     out.push_back(p);
   };
-  // (no <stem>.9: the free body's near field does not agree with its far field — an open
-  // defect, docs/validation.md §6d — so only the far field of the free body is written)
+  // (no <stem>.9: the free body's near field lacks Pinkster's term V in heave, roll and pitch,
+  // docs/physics.md "Mean drift" — so only the far field of the free body is written)
   write_drift(".8", s.drift_far_field, true);
   write_drift("_fixed.8", s.drift_far_field_fixed, true);
   write_drift("_fixed.9", s.drift_near_field_fixed, false);
