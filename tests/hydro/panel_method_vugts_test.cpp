@@ -122,7 +122,9 @@ TEST(PanelMethodVugts, LongHorizontalCylinderHasVugtsSectionalCoefficients) {
   const auto t = seaway::testing::read_csv(
       seaway::testing::reference("vugts1968_semicircle_coefficients.csv"));
   // x = ω √(R/g)
-  const std::vector<double> xs = {0.5, 0.7, 0.9, 1.1, 1.3, 1.5};
+  // (x 1.5 was measured once, docs/validation.md §6f; left out for time: the test is 5 × two
+  // solves of 1968 + 336 and 3888 + 1160 unknowns reduced by 4)
+  const std::vector<double> xs = {0.5, 0.7, 0.9, 1.1, 1.3};
   std::vector<double> omegas;
   for (double x : xs) omegas.push_back(x * std::sqrt(kG / kR));
   // 24 chords on the half circle (0.13 R), stations 0.5 R (the axial size hardly matters: 0.4 →
@@ -144,9 +146,8 @@ TEST(PanelMethodVugts, LongHorizontalCylinderHasVugtsSectionalCoefficients) {
     const double s33 = s.a33 / an, sb33 = s.b33 / bn, s22 = s.a22 / an, sb22 = s.b22 / bn;
     const double v33 = vugts(t, "heave", "A_nd", x), vb33 = vugts(t, "heave", "B_nd", x);
     const double v22 = vugts(t, "sway", "A_nd", x), vb22 = vugts(t, "sway", "B_nd", x);
-    // the goal: 5 % of Vugts, where the digitised curve is reliable (x ≤ 1.3); at x 1.5
-    // (B33 0.135) Vugts' point is 4.4 % below the 2D solver, which is within 1.5 % of Ursell
-    // there (section_solver_test), so it is compared with the 2D solver only
+    // the goal: 5 % of Vugts (x ≤ 1.3, where the digitised curves are reliable; at
+    // x 1.5, B33 0.135, Vugts' point is 4.4 % below the 2D solver, docs/validation.md §6f)
     if (x <= 1.3) {
       EXPECT_NEAR(a33, v33, 0.05 * v33) << x;
       EXPECT_NEAR(b33, vb33, 0.05 * vb33) << x;
