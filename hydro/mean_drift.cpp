@@ -148,6 +148,8 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
     // −∂φ_I/∂n(q) + Σ_j iωξ_j n_j(q). Per θ and panel the moments e0 = mean E(q), e1 = mean
     // (q − c) E(q); the incident part −∫ ∂φ_I/∂n E dS exactly at every q, per heading.
     const double dth = 2.0 * kPi / nt;
+    std::vector<cd> twiddle(nt);  // e^{i 2π k / nt}
+    for (int k = 0; k < nt; ++k) twiddle[k] = std::exp(cd(0.0, dth * k));
     Eigen::MatrixXcd E0(nt, Nb), Hinc(nt, nb);
     std::vector<V3c> E1(std::size_t(nt) * Nb);
     // the incident normal derivative at the quadrature points × area / 9, per heading
@@ -282,23 +284,26 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           }
           Hb += kochin(cb, sb, i, e0, e1) - ei;
         }
-        Eigen::VectorXcd cm(nt);  // c_m, m = 0 … nt−1 (m > nt/2 stands for m − nt)
+        // c_m = (1/nt) Σ_t f_t e^{−imθ_t}, m = 0 … nt−1 (m > nt/2 stands for m − nt), and
+        // f′(θ) = Σ_m i m c_m e^{imθ} (the Nyquist term, which has no derivative, left out);
+        // on the grid e^{±imθ_t} is the table entry (m t) mod nt
+        Eigen::VectorXcd cm(nt);
         for (int m = 0; m < nt; ++m) {
           cd s = 0.0;
-          for (int t = 0; t < nt; ++t) s += f(t) * std::exp(cd(0.0, -dth * ((m * t) % nt)));
+          for (int t = 0; t < nt; ++t) s += f(t) * std::conj(twiddle[(m * t) % nt]);
           cm(m) = s / double(nt);
         }
-        auto fprime = [&](double th) {
+        auto mode = [&](int m) { return 2 * m < nt ? m : m - nt; };
+        for (int t = 0; t < nt; ++t) {
           cd s = 0.0;
-          for (int m = 1; m < nt; ++m) {
-            if (2 * m == nt) continue;  // the Nyquist term has no derivative
-            const int mm = 2 * m < nt ? m : m - nt;
-            s += cd(0.0, mm) * cm(m) * std::exp(cd(0.0, mm * th));
-          }
-          return s;
-        };
-        for (int t = 0; t < nt; ++t) fp(t) = fprime(dth * t);
-        const cd fb = ff * Hb, fbp = fprime(beta);
+          for (int m = 1; m < nt; ++m)
+            if (2 * m != nt) s += cd(0.0, mode(m)) * cm(m) * twiddle[(m * t) % nt];
+          fp(t) = s;
+        }
+        cd fbp = 0.0;
+        for (int m = 1; m < nt; ++m)
+          if (2 * m != nt) fbp += cd(0.0, mode(m)) * cm(m) * std::exp(cd(0.0, mode(m) * beta));
+        const cd fb = ff * Hb;
         double I2 = 0.0, I2c = 0.0, I2s = 0.0, Im = 0.0;
         for (int t = 0; t < nt; ++t) {
           const double th = dth * t, a2 = std::norm(f(t));
