@@ -85,9 +85,10 @@ Coeffs solve_length(double L, int half, double dx, const std::vector<double>& om
   o.headings_rad = {kPi / 2};
   o.zero_frequency = o.infinite_frequency = false;
   o.mean_drift = false;
-  // the lid (irregular frequencies; the semicircle's first is above x = 1.6) of 1 m triangles:
-  // without it A33 moves by −2 % at x = 1.25, the lid's size moves it by < 0.1 %
-  o.lid_panel_m = 1.0 * kR;
+  // the lid (irregular frequencies) of 2.5 m triangles: without it A33 moves by −2 % at x 1.25;
+  // 2.5 m instead of 1 m moves nothing by more than 0.4 % (A22 at x 1.3) and makes the L = 40 R
+  // lid 376 triangles instead of 1160 (the test 25 % faster)
+  o.lid_panel_m = 2.5 * kR;
   const int stations = 2 * int(std::lround(L / dx / 2));  // even: a station at x = 0
   const PanelResult r = solve_panel_method(horizontal_cylinder(L, half, stations),
                                            Eigen::Vector3d::Zero(), o, "cylinder");
