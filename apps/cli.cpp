@@ -159,6 +159,27 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& comma
   return {num(text.substr(0, x)), num(text.substr(x + 1))};
 }
 
+AntiAlias parse_antialias(const ArgParser& a, const std::string& command,
+                          const std::string& default_mode) {
+  AntiAlias aa;
+  const int n = a.integer("msaa");
+  if (n != 0 && n != 2 && n != 4 && n != 8)
+    throw UsageError(command + ": --msaa: expected 0, 2, 4 or 8, got " + a.str("msaa"));
+  std::string mode = a.given("aa") ? a.str("aa") : default_mode;
+  if (!a.given("aa") && a.given("msaa")) mode = n == 0 ? "none" : "msaa";
+  if (mode != "fxaa" && mode != "msaa" && mode != "none")
+    throw UsageError(command + ": --aa: expected fxaa, msaa or none, got '" + mode + "'");
+  if (a.given("aa") && a.given("msaa") && mode != "msaa" && n != 0)
+    throw UsageError(command + ": --msaa " + a.str("msaa") +
+                     " is the samples of --aa msaa, not of --aa " + mode);
+  if (mode == "msaa") {
+    if (n == 0) throw UsageError(command + ": --aa msaa needs --msaa 2, 4 or 8");
+    aa.msaa = n;
+  }
+  aa.fxaa = mode == "fxaa";
+  return aa;
+}
+
 double parse_number(const std::string& text, const std::string& what) {
   std::size_t pos = 0;
   double v = 0.0;

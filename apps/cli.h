@@ -59,6 +59,15 @@ class ArgParser {
 /// "<command>: --size: …" naming the accepted range.
 std::pair<int, int> parse_size(const std::string& text, const std::string& command, int min_px);
 
+/// Anti-aliasing from `--aa fxaa|msaa|none` and `--msaa N` (the samples of msaa: 2, 4 or 8;
+/// given alone, `--msaa 0` means none and N > 0 msaa). default_mode when neither is given.
+struct AntiAlias {
+  int msaa = 0;       ///< MSAA samples (0: none)
+  bool fxaa = false;  ///< the FXAA pass (render::Renderer) instead
+};
+AntiAlias parse_antialias(const ArgParser& a, const std::string& command,
+                          const std::string& default_mode);
+
 /// Parses a finite double; throws UsageError naming what (e.g. "--hs").
 double parse_number(const std::string& text, const std::string& what);
 

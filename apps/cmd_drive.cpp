@@ -59,7 +59,10 @@ bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser&
       .option("screenshot-at", "S", "also take a screenshot at this simulation time [s]")
       .option("duration", "S", "quit after S seconds of wall time (for scripted runs)")
       .option("ocean-rays", "N", "rays of the radial ocean mesh (64 to 2048)", std::string("256"))
-      .option("msaa", "N", "multisample anti-aliasing samples: 0 (off), 2, 4 or 8",
+      .option("aa", "MODE",
+              "anti-aliasing: msaa (the default), fxaa (a post pass: on llvmpipe about 0.9 of "
+              "4x msaa's frame time) or none (about 0.6)")
+      .option("msaa", "N", "the samples of --aa msaa: 2, 4 or 8 (alone: 0 is --aa none)",
               std::string("4"))
       .flag("no-wake", "draw no wakes (Kelvin waves, foam trail, bow foam and spray)")
       .flag("no-whitecaps", "draw no whitecaps")
@@ -78,9 +81,9 @@ bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser&
   f.time_scale = a.number("time-scale");
   if (!(f.time_scale >= 0.25 && f.time_scale <= 8.0))
     throw UsageError("drive: --time-scale: must be 0.25 to 8, got " + a.str("time-scale"));
-  f.msaa = a.integer("msaa");
-  if (f.msaa != 0 && f.msaa != 2 && f.msaa != 4 && f.msaa != 8)
-    throw UsageError("drive: --msaa: expected 0, 2, 4 or 8, got " + a.str("msaa"));
+  const AntiAlias aa = parse_antialias(a, "drive", "msaa");
+  f.msaa = aa.msaa;
+  f.fxaa = aa.fxaa;
   f.wakes = !a.flag_set("no-wake");
   f.whitecaps = !a.flag_set("no-whitecaps");
   try {
@@ -113,21 +116,23 @@ bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser&
 }  // namespace
 
 int cmd_drive(const std::vector<std::string>& args) {
-  ArgParser a("drive",
-              "[SCENARIO] [--sea-file FILE] [--heading-deg DEG] [--size WxH] [--camera NAME] "
-              "[--time-scale X] [--telemetry FILE.csv] [--screenshot FILE.png] "
-              "[--screenshot-at S] [--duration S] [--ocean-rays N] [--msaa N] [--no-wake] "
-              "[--no-whitecaps] [--light day|dusk|night]",
-              "Drives a scenario's vessels in a window (GLFW + Dear ImGui). SCENARIO is a file\n"
-              "or a bundled name (assets/scenarios); without one, the bundled default_drive:\n"
-              "ship120 under way in a moderate sea with three RAO-driven traffic ships. The\n"
-              "selected vessel's kinematic RAO vessel is drawn as a translucent ghost over it.\n"
-              "Tab selects a vessel, N spawns one, the helm keys steer the selected one (shaft\n"
-              "rpm, or P/D for a controllable-pitch propeller). The physics runs at its fixed\n"
-              "step in real time (time scale 0.25x to 8x); the sea-state panel changes the sea\n"
-              "live for the ocean and the ships. F1 lists the keys (also docs/drive.md). Needs\n"
-              "a display: for headless rendering use `seaway snapshot`. Ctrl-C (SIGINT) or\n"
-              "SIGTERM finishes the telemetry file and exits 130 / 143.");
+  ArgParser a(
+      "drive",
+      "[SCENARIO] [--sea-file FILE] [--heading-deg DEG] [--size WxH] [--camera NAME] "
+      "[--time-scale X] [--telemetry FILE.csv] [--screenshot FILE.png] "
+      "[--screenshot-at S] [--duration S] [--ocean-rays N] [--aa fxaa|msaa|none] [--msaa N] "
+      "[--no-wake] "
+      "[--no-whitecaps] [--light day|dusk|night]",
+      "Drives a scenario's vessels in a window (GLFW + Dear ImGui). SCENARIO is a file\n"
+      "or a bundled name (assets/scenarios); without one, the bundled default_drive:\n"
+      "ship120 under way in a moderate sea with three RAO-driven traffic ships. The\n"
+      "selected vessel's kinematic RAO vessel is drawn as a translucent ghost over it.\n"
+      "Tab selects a vessel, N spawns one, the helm keys steer the selected one (shaft\n"
+      "rpm, or P/D for a controllable-pitch propeller). The physics runs at its fixed\n"
+      "step in real time (time scale 0.25x to 8x); the sea-state panel changes the sea\n"
+      "live for the ocean and the ships. F1 lists the keys (also docs/drive.md). Needs\n"
+      "a display: for headless rendering use `seaway snapshot`. Ctrl-C (SIGINT) or\n"
+      "SIGTERM finishes the telemetry file and exits 130 / 143.");
   DriveFlags flags;
   if (!parse_flags(args, flags, a)) return 0;
 

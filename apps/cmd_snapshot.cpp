@@ -62,9 +62,9 @@ SnapshotRequest snapshot_request(const ArgParser& a) {
   if (!(req.fps > 0.0) || req.fps > 1000.0)
     throw UsageError("snapshot: --fps: must be > 0 and <= 1000, got " + a.str("fps"));
   req.heading_deg = a.given("heading-deg") ? a.number("heading-deg") : NAN;
-  req.msaa = a.integer("msaa");
-  if (req.msaa != 0 && req.msaa != 2 && req.msaa != 4 && req.msaa != 8)
-    throw UsageError("snapshot: --msaa: expected 0, 2, 4 or 8, got " + a.str("msaa"));
+  const AntiAlias aa = parse_antialias(a, "snapshot", "msaa");
+  req.msaa = aa.msaa;
+  req.fxaa = aa.fxaa;
   {
     // the framebuffer's size: colour and depth (8 bytes) per sample, samples = pixels × msaa;
     // capped at 8192 × 8192 samples (~0.5 GB) — 8192x8192 with --msaa 8 would be 4.3 GB
@@ -104,7 +104,8 @@ int cmd_snapshot(const std::vector<std::string>& args) {
   ArgParser a(
       "snapshot",
       "[SCENARIO] [--sea-file FILE] [--time S] [--camera bridge|periscope|chase|orbit|waterline] "
-      "[--size WxH] [--out FILE.png] [--frames N --fps F] [--wireframe] [--no-wake] "
+      "[--size WxH] [--out FILE.png] [--frames N --fps F] [--aa msaa|fxaa|none] [--msaa N] "
+      "[--wireframe] [--no-wake] "
       "[--no-whitecaps] [--json]",
       "Runs a scenario's physics headless up to --time and renders that instant (OSMesa,\n"
       "OpenGL 3.3 core) into a PNG: every vessel at its pose, RAO-driven traffic on its\n"
@@ -126,7 +127,10 @@ int cmd_snapshot(const std::vector<std::string>& args) {
       .option("heading-deg", "DEG", "replace the first vessel's initial heading, compass [deg]")
       .option("ghost-offset", "M", "the RAO ghost this far to starboard [m] (0 = over the ship)",
               std::string("40"))
-      .option("msaa", "N", "multisample anti-aliasing samples: 0 (off), 2, 4 or 8",
+      .option("aa", "MODE",
+              "anti-aliasing: msaa (the default), fxaa (a post pass: on llvmpipe about 0.9 of "
+              "4x msaa's frame time) or none (about 0.6)")
+      .option("msaa", "N", "the samples of --aa msaa: 2, 4 or 8 (alone: 0 is --aa none)",
               std::string("4"))
       .flag("wireframe", "draw the ocean's mesh edges (the constant-angle rings)")
       .flag("no-wake", "draw no wakes (Kelvin waves, foam trail, bow foam and spray)")

@@ -110,7 +110,7 @@ DriveSession::Impl::Impl(const DriveFlags& f, const ArgParser& a) : flags(f) {
     map_key(e, actions);
   });
   ctx_ptr->set_scroll_handler([this](double dy) { actions.scroll += dy; });
-  renderer_ptr = std::make_unique<render::Renderer>(*ctx_ptr, flags.msaa);
+  renderer_ptr = std::make_unique<render::Renderer>(*ctx_ptr, flags.msaa, flags.fxaa);
   imgui_ptr = std::make_unique<render::ImGuiLayer>(*ctx_ptr);  // chains its callbacks to the above
   ui_layer = imgui_ptr.get();
 

@@ -19,6 +19,7 @@ struct DriveFlags {
   DriveOptions sim;                ///< scenario, sea file, first vessel's heading [deg]
   int width = 1280, height = 720;  ///< window size [pixels]
   int msaa = 4;                    ///< multisample anti-aliasing samples (0 off)
+  bool fxaa = false;               ///< the FXAA pass instead (render::Renderer)
   int rays = 256;                  ///< rays of the radial ocean mesh
   render::CameraMode camera = render::CameraMode::kChase;  ///< initial camera
   double time_scale = 1.0;                                 ///< initial time scale [-]

@@ -118,7 +118,7 @@ SnapshotStudy render_snapshot(const SnapshotRequest& req) {
   SnapshotScene& scene = *st.scene;
   auto ctx = render::make_osmesa_context(req.width, req.height);
   st.context = ctx->description();
-  render::Renderer renderer(*ctx, req.msaa);
+  render::Renderer renderer(*ctx, req.msaa, req.fxaa);
   scene.attach(renderer);
   st.setup_ms = ms_since(t_setup);
 

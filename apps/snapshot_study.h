@@ -28,6 +28,7 @@ struct SnapshotRequest {
   double fps = 25.0;
   double ghost_offset_m = 40.0;
   int msaa = 4;
+  bool fxaa = false;  // the FXAA pass instead of MSAA
   bool wireframe = false;
   bool wakes = true;      ///< draw the vessels' wakes (--no-wake: off)
   bool whitecaps = true;  ///< draw the sea's whitecaps (--no-whitecaps: off)

@@ -10,6 +10,8 @@
 //                      updated every frame: 192² kinematics points)
 //   wake_only          wakes, no whitecaps
 //   *_draw             draw + read back only (the view built once, outside the timing)
+//   wake_and_foam_fxaa the frame without MSAA, anti-aliased by the FXAA pass instead
+//   wake_and_foam_no_aa the frame without any anti-aliasing
 //   boxes_*            the same scene with the ships drawn as before the visual models (the
 //                      physics mesh in two flat tones and ship120_visual.obj's boxes): the
 //                      before/after ratio of the models (assets/models/*.glb)
@@ -68,15 +70,26 @@ struct WakeFixture {
     return o;
   }
   std::unique_ptr<render::GlContext> ctx = render::make_osmesa_context(kW, kH);
-  render::Renderer renderer{*ctx};
+  render::Renderer renderer;
   apps::SnapshotScene scene;
-  explicit WakeFixture(bool boxes) : scene(scenario(boxes), options()) { scene.attach(renderer); }
+  WakeFixture(bool boxes, bool fxaa, int msaa = 4)
+      : renderer(*ctx, msaa, fxaa), scene(scenario(boxes), options()) {
+    scene.attach(renderer);
+  }
 };
 
-WakeFixture& wake_fixture(bool boxes) {
-  static WakeFixture models(false);
+WakeFixture& wake_fixture(bool boxes, bool fxaa, bool no_aa = false) {
+  if (no_aa) {
+    static WakeFixture none(false, false, 0);
+    return none;
+  }
+  if (fxaa) {
+    static WakeFixture fast_aa(false, true);
+    return fast_aa;
+  }
+  static WakeFixture models(false, false);
   if (!boxes) return models;
-  static WakeFixture old_art(true);
+  static WakeFixture old_art(true, false);
   return old_art;
 }
 
@@ -87,8 +100,9 @@ double cpu_s() {  // the process's user + system CPU time, every thread [s]
          1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-void wake_frame(benchmark::State& state, bool wakes, bool caps, bool animate, bool boxes = false) {
-  WakeFixture& f = wake_fixture(boxes);
+void wake_frame(benchmark::State& state, bool wakes, bool caps, bool animate, bool boxes = false,
+                bool fxaa = false, bool no_aa = false) {
+  WakeFixture& f = wake_fixture(boxes, fxaa, no_aa);
   f.ctx->make_current();
   f.scene.set_effects(wakes, caps);
   const double aspect = double(kW) / kH;
@@ -121,6 +135,8 @@ void base_draw(benchmark::State& s) { wake_frame(s, false, false, false); }
 void both_draw(benchmark::State& s) { wake_frame(s, true, true, false); }
 void boxes_both(benchmark::State& s) { wake_frame(s, true, true, true, true); }
 void boxes_both_draw(benchmark::State& s) { wake_frame(s, true, true, false, true); }
+void fxaa_both(benchmark::State& s) { wake_frame(s, true, true, true, false, true); }
+void no_aa_both(benchmark::State& s) { wake_frame(s, true, true, true, false, false, true); }
 
 }  // namespace
 
@@ -133,3 +149,5 @@ SEAWAY_WAKE_BENCH(base_draw, "RenderWake/no_wake_draw");
 SEAWAY_WAKE_BENCH(both_draw, "RenderWake/wake_and_foam_draw");
 SEAWAY_WAKE_BENCH(boxes_both, "RenderWake/boxes_wake_and_foam");
 SEAWAY_WAKE_BENCH(boxes_both_draw, "RenderWake/boxes_wake_and_foam_draw");
+SEAWAY_WAKE_BENCH(fxaa_both, "RenderWake/wake_and_foam_fxaa");
+SEAWAY_WAKE_BENCH(no_aa_both, "RenderWake/wake_and_foam_no_aa");

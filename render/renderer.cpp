@@ -89,8 +89,10 @@ std::vector<float> reticle_lines() {
 struct Renderer::Impl {
   GlContext& ctx;
   int samples;
+  bool fxaa;
   int fb_w = 0, fb_h = 0;
   GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+  GLuint color_tex = 0, fxaa_prog = 0;  // with fxaa: the frame as a texture, and its pass
   GLuint sky_prog = 0, water_prog = 0, mesh_prog = 0, overlay_prog = 0;
   GLuint wake_prog = 0, spray_prog = 0, light_prog = 0;
   GLuint light_vao = 0, light_vbo = 0;
@@ -117,14 +119,26 @@ struct Renderer::Impl {
   };
   std::vector<Mesh> meshes;
 
-  Impl(GlContext& c, int s) : ctx(c), samples(s) {}
+  Impl(GlContext& c, int s, bool f) : ctx(c), samples(s), fxaa(f) {}
 
-  // (re)allocates the multisample colour and depth buffers for a w×h framebuffer
+  // (re)allocates the multisample colour and depth buffers for a w×h framebuffer (with fxaa:
+  // a single-sample colour texture the anti-aliasing pass reads)
   void allocate(int w, int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+    if (fxaa) {
+      glBindTexture(GL_TEXTURE_2D, color_tex);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex, 0);
+    } else {
+      glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+    }
     glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
@@ -136,18 +150,21 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(GlContext& ctx, int samples) : impl_(std::make_unique<Impl>(ctx, samples)) {
+Renderer::Renderer(GlContext& ctx, int samples, bool fxaa)
+    : impl_(std::make_unique<Impl>(ctx, samples, fxaa)) {
   Impl& I = *impl_;
   ctx.make_current();
   const int w = ctx.width(), h = ctx.height();
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  I.samples = std::min(std::max(samples, 0), int(max_samples));
+  I.samples = fxaa ? 0 : std::min(std::max(samples, 0), int(max_samples));
   glGenFramebuffers(1, &I.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
   glGenRenderbuffers(1, &I.color_rb);
   glGenRenderbuffers(1, &I.depth_rb);
+  glGenTextures(1, &I.color_tex);
   I.allocate(w, h);
+  if (fxaa) I.fxaa_prog = program(shaders::kSkyVertex, shaders::kFxaaFragment, "fxaa");
 
   I.sky_prog = program(shaders::kSkyVertex, with_sky(shaders::kSkyFragment), "sky");
   I.water_prog =
@@ -281,6 +298,8 @@ Renderer::~Renderer() {
   glDeleteFramebuffers(1, &I.wake_fbo);
   glDeleteRenderbuffers(1, &I.color_rb);
   glDeleteRenderbuffers(1, &I.depth_rb);
+  glDeleteTextures(1, &I.color_tex);
+  if (I.fxaa_prog) glDeleteProgram(I.fxaa_prog);
   glDeleteFramebuffers(1, &I.fbo);
 }
 
@@ -671,10 +690,29 @@ void Renderer::draw(const SceneView& view) {
   }
   glBindVertexArray(0);
 
-  // resolve the multisample buffer into the default framebuffer
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (I.fxaa) {
+    // the anti-aliasing pass: the frame's texture into the default framebuffer
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glUseProgram(I.fxaa_prog);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, I.color_tex);
+    glUniform1i(glGetUniformLocation(I.fxaa_prog, "u_color"), 0);
+    glUniform2f(glGetUniformLocation(I.fxaa_prog, "u_texel"), 1.0f / float(w), 1.0f / float(h));
+    glBindVertexArray(I.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+  } else {
+    // resolve the multisample buffer into the default framebuffer
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("draw");
 }

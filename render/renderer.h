@@ -2,7 +2,10 @@
 // The OpenGL 3.3 core renderer: sky with a sun, the ocean from the buffer it is handed (water
 // shader: Fresnel reflection of the sky, sun glitter, colour with view angle, distance fog),
 // lit hull meshes, translucent ghost hulls, and a periscope reticle. Renders into a 4× MSAA
-// framebuffer resolved into the context's default framebuffer.
+// framebuffer resolved into the context's default framebuffer, or (fxaa) into a single-sample
+// texture drawn into it through a fast approximate anti-aliasing pass (render/shaders.h). On
+// Mesa's llvmpipe (docs/benchmarks.md) the issue-29 frame costs 1.7× with 4× MSAA of what it
+// costs without anti-aliasing, 1.5× with the pass.
 #include <memory>
 
 #include "render/context.h"
@@ -25,8 +28,9 @@ inline constexpr double kWakeSideM = 1024.0;
 
 class Renderer {
  public:
-  /// ctx must be current; samples = MSAA samples (0 or 1: none).
-  explicit Renderer(GlContext& ctx, int samples = 4);
+  /// ctx must be current; samples = MSAA samples (0 or 1: none); fxaa: no MSAA, the
+  /// anti-aliasing pass instead.
+  explicit Renderer(GlContext& ctx, int samples = 4, bool fxaa = false);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

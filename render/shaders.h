@@ -387,4 +387,70 @@ out vec4 o_color;
 void main() { o_color = vec4(0.02, 0.02, 0.02, 1.0); }
 )";
 
+// Fast approximate anti-aliasing of the finished frame (after Lottes 2009, "FXAA", NVIDIA white
+// paper; written here from its description). Where the luma's local contrast exceeds a
+// threshold: the edge's orientation from the 3×3 neighbourhood's second differences, its side
+// from the steeper luma step; then a walk along the edge, both ways, until the luma leaves the
+// edge's mean (the edge's two ends); a pixel on the side of the nearer end that is not its own
+// takes a share 0.5 − d/(d₁ + d₂) of its neighbour across the edge (bilinear filtering blends
+// them), so long near-horizontal steps turn into ramps; and a pixel standing out of its
+// neighbourhood (sub-pixel detail) at least a share by how much. Flat regions cost five fetches.
+inline constexpr const char* kFxaaFragment = R"(#version 330 core
+in vec2 v_ndc;
+uniform sampler2D u_color;
+uniform vec2 u_texel;  // 1 / size
+out vec4 o_color;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+float luma_at(vec2 uv) { return luma(texture(u_color, uv).rgb); }
+const int kSteps = 6;
+const float kStep[6] = float[](1.0, 1.5, 2.0, 2.0, 4.0, 8.0);
+void main() {
+  // the neighbourhood by unfiltered texel fetches (much cheaper than filtered on llvmpipe)
+  ivec2 px = ivec2(gl_FragCoord.xy), hi_px = textureSize(u_color, 0) - 1;
+  vec2 uv = (vec2(px) + 0.5) * u_texel;
+  vec3 cm = texelFetch(u_color, px, 0).rgb;
+  float m = luma(cm);
+  float n = luma(texelFetch(u_color, min(px + ivec2(0, 1), hi_px), 0).rgb);
+  float s = luma(texelFetch(u_color, max(px - ivec2(0, 1), ivec2(0)), 0).rgb);
+  float e = luma(texelFetch(u_color, min(px + ivec2(1, 0), hi_px), 0).rgb);
+  float w = luma(texelFetch(u_color, max(px - ivec2(1, 0), ivec2(0)), 0).rgb);
+  float lo = min(m, min(min(n, s), min(e, w))), hi = max(m, max(max(n, s), max(e, w)));
+  float range = hi - lo;
+  if (range < max(0.0625, 0.125 * hi)) { o_color = vec4(cm, 1.0); return; }
+  float nw = luma(texelFetch(u_color, clamp(px + ivec2(-1, 1), ivec2(0), hi_px), 0).rgb);
+  float ne = luma(texelFetch(u_color, clamp(px + ivec2(1, 1), ivec2(0), hi_px), 0).rgb);
+  float sw = luma(texelFetch(u_color, clamp(px + ivec2(-1, -1), ivec2(0), hi_px), 0).rgb);
+  float se = luma(texelFetch(u_color, clamp(px + ivec2(1, -1), ivec2(0), hi_px), 0).rgb);
+  // a horizontal edge changes along y: second differences across rows against across columns
+  float eh = abs(nw + ne - 2.0 * n) + 2.0 * abs(w + e - 2.0 * m) + abs(sw + se - 2.0 * s);
+  float ev = abs(nw + sw - 2.0 * w) + 2.0 * abs(n + s - 2.0 * m) + abs(ne + se - 2.0 * e);
+  bool horizontal = eh >= ev;
+  float a = horizontal ? s : w, b = horizontal ? n : e;
+  float across = horizontal ? u_texel.y : u_texel.x;  // toward b
+  float side = b, grad = abs(b - m);
+  if (abs(a - m) >= abs(b - m)) { across = -across; side = a; grad = abs(a - m); }
+  float edge = 0.5 * (m + side);
+  // walk along the edge on its boundary (half a texel across), both ways, to its ends
+  vec2 along = horizontal ? vec2(u_texel.x, 0.0) : vec2(0.0, u_texel.y);
+  vec2 p0 = uv + (horizontal ? vec2(0.0, 0.5 * across) : vec2(0.5 * across, 0.0));
+  vec2 p1 = p0, p2 = p0;
+  float d1 = 0.0, d2 = 0.0, l1 = edge, l2 = edge;
+  bool done1 = false, done2 = false;
+  for (int i = 0; i < kSteps && !(done1 && done2); ++i) {
+    if (!done1) { p1 -= along * kStep[i]; d1 += kStep[i]; l1 = luma_at(p1); done1 = abs(l1 - edge) >= 0.25 * grad; }
+    if (!done2) { p2 += along * kStep[i]; d2 += kStep[i]; l2 = luma_at(p2); done2 = abs(l2 - edge) >= 0.25 * grad; }
+  }
+  bool nearer1 = d1 < d2;
+  float dn = min(d1, d2), ln = nearer1 ? l1 : l2;
+  // the pixel blends only when the nearer end goes the other way from it about the edge's mean
+  float blend = ((m < edge) != (ln < edge)) ? 0.5 - dn / (d1 + d2) : 0.0;
+  // sub-pixel detail: how far the pixel stands out of the neighbourhood's mean, eased
+  float mean = (2.0 * (n + s + e + w) + nw + ne + sw + se) / 12.0;
+  float sub = smoothstep(0.0, 1.0, clamp(abs(mean - m) / range, 0.0, 1.0));
+  float share = max(blend, 0.75 * sub * sub);
+  vec2 off = horizontal ? vec2(0.0, across * share) : vec2(across * share, 0.0);
+  o_color = vec4(texture(u_color, uv + off).rgb, 1.0);
+}
+)";
+
 }  // namespace seaway::render::shaders

@@ -61,8 +61,9 @@ TEST(DriveCli, BadArgumentsAreOneLineUsageErrors) {
   for (const char* args :
        {"drive no_such_scenario_b7", "drive a b", "drive --size 10x10", "drive --size wide",
         "drive --time-scale 16", "drive --time-scale 0.1", "drive --camera drone",
-        "drive --duration -3", "drive --msaa 3", "drive --ocean-rays 5",
-        "drive --telemetry /no/such/dir/t.csv", "drive --telemetry /sys/seaway_drive_t.csv"}) {
+        "drive --duration -3", "drive --msaa 3", "drive --aa smooth", "drive --aa none --msaa 8",
+        "drive --ocean-rays 5", "drive --telemetry /no/such/dir/t.csv",
+        "drive --telemetry /sys/seaway_drive_t.csv"}) {
     const auto r = run_seaway(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;

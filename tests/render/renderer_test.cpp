@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "core/error.h"
 #include "ocean/sea_state.h"
@@ -37,9 +38,10 @@ struct Frame {
   FrameStats stats;
 };
 
-Frame render_frame(const Camera& cam, bool with_hull, bool wireframe = false) {
+Frame render_frame(const Camera& cam, bool with_hull, bool wireframe = false, int msaa = 4,
+                   bool fxaa = false, double yaw_rad = 0.0) {
   auto ctx = make_osmesa_context(kW, kH);
-  Renderer r(*ctx);
+  Renderer r(*ctx, msaa, fxaa);
   const auto f = sea();
   RadialOcean ocean(f, testing::test_ocean_spec(kH, 0.8));
   SceneView v;
@@ -49,6 +51,7 @@ Frame render_frame(const Camera& cam, bool with_hull, bool wireframe = false) {
     MeshInstance m;
     m.mesh = r.add_mesh(testing::box_mesh(40, 10, 8));
     m.p_WB = Eigen::Vector3d(0, 150, 1.0);  // 150 m north of the eye
+    m.R_WB = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     v.meshes.push_back(m);
   }
   r.draw(v);
@@ -156,6 +159,44 @@ TEST(Renderer, RerunsAreBitIdentical) {
 TEST(Renderer, BadContextSizeIsAnError) {
   EXPECT_THROW(make_osmesa_context(0, 100), Error);
   EXPECT_THROW(make_osmesa_context(100, -1), Error);
+}
+
+// The FXAA pass (render/shaders.h) smooths the hull's edges toward what 4× MSAA draws: over
+// the pixels where the unfiltered frame and the multisampled one differ (the edges), the FXAA
+// frame is closer to the multisampled one — its mean colour difference at most 0.8 of the
+// unfiltered frame's — and it leaves the rest of the picture alone (≥ 97 % of the pixels within
+// 3/255 of the unfiltered frame).
+TEST(Renderer, FxaaPassMovesEdgesTowardMultisampling) {
+  // the hull turned 25° and seen from 50 m up, so that its edges run slanted across the pixels
+  const Camera cam = Camera::heading_pitch({0, 100, 50}, 0.0, -0.77, 0.8);
+  const double yaw = 25.0 * std::numbers::pi / 180.0;
+  const Image none = render_frame(cam, true, false, 0, false, yaw).img;
+  const Image fxaa = render_frame(cam, true, false, 0, true, yaw).img;
+  const Image msaa = render_frame(cam, true, false, 4, false, yaw).img;
+  save(fxaa, "fxaa.png");
+  save(none, "fxaa_none.png");
+  save(msaa, "fxaa_msaa.png");
+  const auto d = [](Rgba a, Rgba b) {
+    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+  };
+  double e_none = 0.0, e_fxaa = 0.0;
+  int edges = 0, kept = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const Rgba n = none.at(x, y), f = fxaa.at(x, y), m = msaa.at(x, y);
+      if (d(f, n) <= 9) ++kept;
+      if (d(n, m) < 30) continue;  // not an edge the multisampling changed
+      ++edges;
+      e_none += d(n, m);
+      e_fxaa += d(f, m);
+    }
+  std::printf(
+      "fxaa: %d edge pixels, mean difference from 4x MSAA %.1f (unfiltered %.1f); %.1f %% "
+      "of pixels kept\n",
+      edges, e_fxaa / std::max(edges, 1), e_none / std::max(edges, 1), 100.0 * kept / (kW * kH));
+  ASSERT_GT(edges, 100);
+  EXPECT_LT(e_fxaa, 0.8 * e_none);
+  EXPECT_GT(double(kept) / (kW * kH), 0.97);
 }
 
 }  // namespace
