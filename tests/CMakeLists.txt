@@ -69,10 +69,16 @@ foreach(target ${test_groups})
                        TEST_LIST ${target}_TESTS)
   # Labels are set by a script that ctest includes after the discovered tests (a list cannot
   # pass through gtest_discover_tests' PROPERTIES); ${target}_TESTS is set by the discovery.
+  # The slow tests get a high COST so that a parallel ctest without timings from an earlier run
+  # (CI's clean clone) starts them first instead of leaving the longest for the end.
+  set(cost 1)
+  if("slow" IN_LIST labels)
+    set(cost 100)
+  endif()
   set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
   file(WRITE ${label_script}
        "if(DEFINED ${target}_TESTS)\n"
-       "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${labels}\")\n"
+       "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${labels}\" COST ${cost})\n"
        "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endforeach()
