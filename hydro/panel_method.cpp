@@ -133,14 +133,15 @@ struct WaveKernel {
   }
 };
 
-// wave part ∫ over panel j of G_w(x; ξ) and (∇_x, ∂_ζ) G_w, by the given points (weight
-// area/npts)
-void add_wave(const WaveKernel& wk, const V3& x, const std::vector<V3>& pts, double area, cd& G,
+// wave part ∫ over panel j of G_w(x; ξ) and (∇_x, ∂_ζ) G_w, by the n points pts (weight
+// area/n; a pointer and a count, so a one-point rule needs no temporary vector)
+void add_wave(const WaveKernel& wk, const V3& x, const V3* pts, std::size_t n, double area, cd& G,
               Eigen::Vector4cd& dG) {
-  const double w = area / double(pts.size());
-  for (const V3& xi : pts) {
+  const double w = area / double(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const V3& xi = pts[k];
     const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-    const double R = std::hypot(dx, dy);
+    const double R = std::sqrt(dx * dx + dy * dy);  // (hypot's care for overflow costs 8 %)
     const DepthWaveGreen g = wk.eval(R, x.z(), xi.z());
     G += w * g.G;
     if (R > 1e-12) {
@@ -631,7 +632,8 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
           const bool near = (P[i].c - P[j].c).norm() < o.near_factor * P[j].size;
           cd G = 0.0;
           Eigen::Vector4cd dG = Eigen::Vector4cd::Zero();
-          add_wave(wk, P[i].c, near ? P[j].q : std::vector<V3>{P[j].c}, P[j].area, G, dG);
+          add_wave(wk, P[i].c, near ? P[j].q.data() : &P[j].c, near ? P[j].q.size() : 1, P[j].area,
+                   G, dG);
           XS(a, j) = S2(a, j) + G.real();
           XD(a, j) = D2(a, j) + (pot ? -P[j].n.x() * dG[0].real() - P[j].n.y() * dG[1].real() +
                                            P[j].n.z() * dG[3].real()
@@ -749,22 +751,22 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
                 if (near_ij || near_ji || i == j) {
                   cd G = 0.0;
                   Eigen::Vector4cd dG = Eigen::Vector4cd::Zero();
-                  add_wave(wk, P[i].c, near_ij ? P[j].q : std::vector<V3>{P[j].c}, P[j].area, G,
-                           dG);
+                  add_wave(wk, P[i].c, near_ij ? P[j].q.data() : &P[j].c,
+                           near_ij ? P[j].q.size() : 1, P[j].area, G, dG);
                   evals += near_ij ? P[j].q.size() : 1;
                   put(a, i, j, G, dG);
                   if (twin) {
                     G = 0.0;
                     dG.setZero();
-                    add_wave(wk, P[ib].c, near_ji ? P[jb].q : std::vector<V3>{P[jb].c}, P[jb].area,
-                             G, dG);
+                    add_wave(wk, P[ib].c, near_ji ? P[jb].q.data() : &P[jb].c,
+                             near_ji ? P[jb].q.size() : 1, P[jb].area, G, dG);
                     evals += near_ji ? P[jb].q.size() : 1;
                     put(b, ib, jb, G, dG);
                   }
                   continue;
                 }
                 const double dx = P[i].c.x() - P[j].c.x(), dy = P[i].c.y() - P[j].c.y();
-                const double R = std::hypot(dx, dy);
+                const double R = std::sqrt(dx * dx + dy * dy);
                 const DepthWaveGreen wg = wk.eval(R, P[i].c.z(), P[j].c.z());
                 ++evals;
                 Eigen::Vector4cd dG(0.0, 0.0, wg.dG_dz, wg.dG_dzeta);
