@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "render/image.h"
 #include "tests/support/child.h"
@@ -153,6 +155,27 @@ void interrupt_drive(int sig, int code) {
 TEST(DriveCli, SigintFinishesTheTelemetryAndExits130) { interrupt_drive(SIGINT, 130); }
 TEST(DriveCli, SigtermFinishesTheTelemetryAndExits143) { interrupt_drive(SIGTERM, 143); }
 
+// Waits (up to timeout_s) until the telemetry written so far ends in a whole row for which
+// pred(table, row) holds, so that each key is sent once the session has acted on the ones before
+// (a loaded machine spawns and steps slower than fixed sleeps assumed: the spawned ship once
+// missed its two P/D keys).
+template <class Pred>
+bool wait_telemetry(const std::string& csv, double timeout_s, Pred pred) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    try {
+      const testing::CsvTable t = testing::read_csv(csv);
+      std::size_t n = t.rows.size();
+      while (n > 0 && t.text[n - 1].size() != t.columns.size()) --n;  // a row being written
+      if (n > 0 && pred(t, n - 1)) return true;
+    } catch (const std::exception&) {
+      // not written yet
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  return false;
+}
+
 TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
   testing::Xvfb x("1024x768x24");
   ASSERT_TRUE(x.ok()) << "could not start Xvfb (installed by scripts/install-deps.sh)";
@@ -172,7 +195,7 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
     const std::string out = (d / "drive.log").string();
     std::freopen(out.c_str(), "w", stderr);
     ::execl(SEAWAY_BINARY, SEAWAY_BINARY, "drive", "--sea-file", (d / "sea.json").c_str(), "--size",
-            "800x600", "--msaa", "0", "--time-scale", "8", "--duration", "120", "--telemetry",
+            "800x600", "--msaa", "0", "--time-scale", "8", "--duration", "300", "--telemetry",
             csv.c_str(), "--screenshot", (d / "shot.png").c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
@@ -184,26 +207,47 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
     std::this_thread::sleep_for(std::chrono::seconds(1));
     sh(xd + "search --name 'seaway drive' windowfocus >/dev/null 2>&1");
     sh(xd + "mousemove 400 450");
+    const auto num = [](const testing::CsvTable& t, std::size_t r, const char* c) {
+      return t.rows[r][t.col(c)];
+    };
+    const auto vessel = [](const testing::CsvTable& t, std::size_t r) {
+      return t.text[r][t.col("vessel")];
+    };
     for (int i = 0; i < 8; ++i) sh(xd + "key Up");  // throttle: 8 × 10 % of max rpm
-    std::this_thread::sleep_for(std::chrono::seconds(3));
+    wait_telemetry(csv, 30, [&](const auto& t, std::size_t r) {
+      return num(t, r, "shaft_rpm_cmd") > 100.0 && num(t, r, "t_s") > 2.0;
+    });
     for (int i = 0; i < 4; ++i) sh(xd + "key Right");  // rudder 20° to starboard
-    std::this_thread::sleep_for(std::chrono::seconds(14));
+    double t_rudder = NAN;
+    wait_telemetry(csv, 30, [&](const auto& t, std::size_t r) {
+      if (num(t, r, "rudder_cmd_deg") > -19.9) return false;
+      t_rudder = num(t, r, "t_s");
+      return true;
+    });
+    // 16 s of simulated time with the rudder over (the checks below want 15)
+    wait_telemetry(
+        csv, 60, [&](const auto& t, std::size_t r) { return num(t, r, "t_s") > t_rudder + 16.0; });
     sh(xd + "key F12");
     // spawn (N: the panel's default hull, ship120_cpp, selected at once), pitch up twice
     // (a CPP ship: Up changes P/D), then Tab back to ship120
     sh(xd + "key n");
-    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    wait_telemetry(csv, 40,
+                   [&](const auto& t, std::size_t r) { return vessel(t, r) == "ship120_cpp_1"; });
     sh(xd + "key Up");
     sh(xd + "key Up");
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    wait_telemetry(csv, 30, [&](const auto& t, std::size_t r) {
+      return vessel(t, r) == "ship120_cpp_1" && num(t, r, "pitch_ratio_cmd") > 1.09;
+    });
     sh(xd + "key Tab");
-    // Q quits: the session ends after the keys however long the window took to appear on a
-    // loaded machine (--duration is only the bound; it ended a fixed 26 s in, and so flaked)
+    wait_telemetry(csv, 30,
+                   [&](const auto& t, std::size_t r) { return vessel(t, r) == "ship120"; });
+    // Q quits: the session ends after the keys however long the session took on a loaded
+    // machine (--duration is only the bound; it ended a fixed 26 s in, and so flaked)
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     sh(xd + "key q");
   }
   int st = 0;
-  for (int i = 0; i < 400 && ::waitpid(pid, &st, WNOHANG) == 0; ++i)
+  for (int i = 0; i < 600 && ::waitpid(pid, &st, WNOHANG) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   if (::waitpid(pid, &st, WNOHANG) == 0) {
     ::kill(pid, SIGKILL);
@@ -253,7 +297,19 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
   const render::Image img = render::read_png(shot);
   ASSERT_EQ(img.width, 800);
   ASSERT_EQ(img.height, 600);
-  const render::Rgba sky = img.at(400, 60), sea = img.at(150, 560);
+  // the median (by brightness) of a patch each: a glint, a foam patch or spray at one pixel
+  // does not decide it (the picture's moment depends on how fast the session ran)
+  const auto median = [&img](int x0, int y0, int w, int h) {
+    std::vector<render::Rgba> p;
+    for (int py = y0; py < y0 + h; ++py)
+      for (int px = x0; px < x0 + w; ++px) p.push_back(img.at(px, py));
+    std::nth_element(p.begin(), p.begin() + long(p.size() / 2), p.end(),
+                     [](const render::Rgba& a, const render::Rgba& b) {
+                       return int(a.r) + a.g + a.b < int(b.r) + b.g + b.b;
+                     });
+    return p[p.size() / 2];
+  };
+  const render::Rgba sky = median(350, 40, 100, 40), sea = median(100, 540, 120, 40);
   EXPECT_GT(sky.b, sky.r + 20);
   EXPECT_GT(sky.r + sky.g + sky.b, 3 * 150);
   EXPECT_GT(sea.b, sea.r + 20);
@@ -312,7 +368,7 @@ TEST(DriveCli, WindAndCurrentKeysUnderXvfbChangeAndShowThem) {
   if (::waitpid(pid, &st, WNOHANG) == 0) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &st, 0);
-    FAIL() << "seaway drive did not quit on Q";
+    FAIL() << "seaway drive did not quit after --duration";
   }
   const std::string log = testing::slurp((d / "drive.log").string());
   ASSERT_EQ(found, 0) << "no 'seaway drive' window appeared: " << log;
