@@ -19,6 +19,7 @@
 #include "buoyancy/hull_generators.h"
 #include "buoyancy/mesh.h"
 #include "hydro/panel_method.h"
+#include "tests/support/mirrored_mesh.h"
 
 namespace {
 
@@ -28,32 +29,7 @@ constexpr double kRho = 1025.0, kG = 9.81;
 
 // an exactly mirror-symmetric copy of m (the x > 0, y > 0 quarter mirrored twice)
 buoyancy::TriMesh quarter_mirrored(const buoyancy::TriMesh& m) {
-  std::vector<std::array<Eigen::Vector3d, 3>> tris;
-  for (const auto& t : m.triangles) {
-    std::array<Eigen::Vector3d, 3> v{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
-    for (auto& p : v)
-      for (int k = 0; k < 2; ++k)
-        if (std::abs(p[k]) < 1e-12) p[k] = 0.0;
-    const Eigen::Vector3d c = (v[0] + v[1] + v[2]) / 3.0;
-    if (c.x() > 0.0 && c.y() > 0.0) tris.push_back(v);
-  }
-  for (int axis : {1, 0}) {
-    const std::size_t n = tris.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      auto v = tris[i];
-      for (auto& p : v) p[axis] = -p[axis];
-      std::swap(v[1], v[2]);  // keep the outward orientation
-      tris.push_back(v);
-    }
-  }
-  buoyancy::TriMesh out;
-  for (const auto& v : tris) {
-    const auto k = std::uint32_t(out.vertices.size());
-    for (const auto& p : v) out.vertices.push_back(p);
-    out.triangles.push_back({k, k + 1, k + 2});
-  }
-  buoyancy::weld_vertices(out);
-  return out;
+  return seaway::testing::mirrored_mesh(m, true);
 }
 
 // a vertical cylinder of radius a standing on the seabed z = −h, its side only (levels up to
