@@ -60,8 +60,8 @@ bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser&
       .option("duration", "S", "quit after S seconds of wall time (for scripted runs)")
       .option("ocean-rays", "N", "rays of the radial ocean mesh (64 to 2048)", std::string("256"))
       .option("aa", "MODE",
-              "anti-aliasing: msaa (the default), fxaa (a post pass: on llvmpipe about 0.9 of "
-              "4x msaa's frame time) or none (about 0.6)")
+              "anti-aliasing: fxaa (the default: a post pass over the edges, on llvmpipe about "
+              "0.7 of 4x msaa's frame time), msaa or none (about 0.55)")
       .option("msaa", "N", "the samples of --aa msaa: 2, 4 or 8 (alone: 0 is --aa none)",
               std::string("4"))
       .flag("no-wake", "draw no wakes (Kelvin waves, foam trail, bow foam and spray)")
@@ -81,7 +81,7 @@ bool parse_flags(const std::vector<std::string>& args, DriveFlags& f, ArgParser&
   f.time_scale = a.number("time-scale");
   if (!(f.time_scale >= 0.25 && f.time_scale <= 8.0))
     throw UsageError("drive: --time-scale: must be 0.25 to 8, got " + a.str("time-scale"));
-  const AntiAlias aa = parse_antialias(a, "drive", "msaa");
+  const AntiAlias aa = parse_antialias(a, "drive", "fxaa");
   f.msaa = aa.msaa;
   f.fxaa = aa.fxaa;
   f.wakes = !a.flag_set("no-wake");

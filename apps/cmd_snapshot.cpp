@@ -128,8 +128,8 @@ int cmd_snapshot(const std::vector<std::string>& args) {
       .option("ghost-offset", "M", "the RAO ghost this far to starboard [m] (0 = over the ship)",
               std::string("40"))
       .option("aa", "MODE",
-              "anti-aliasing: msaa (the default), fxaa (a post pass: on llvmpipe about 0.9 of "
-              "4x msaa's frame time) or none (about 0.6)")
+              "anti-aliasing: msaa (the default), fxaa (a post pass over the edges: on llvmpipe "
+              "about 0.7 of 4x msaa's frame time) or none (about 0.55)")
       .option("msaa", "N", "the samples of --aa msaa: 2, 4 or 8 (alone: 0 is --aa none)",
               std::string("4"))
       .flag("wireframe", "draw the ocean's mesh edges (the constant-angle rings)")

@@ -691,7 +691,11 @@ void Renderer::draw(const SceneView& view) {
   glBindVertexArray(0);
 
   if (I.fxaa) {
-    // the anti-aliasing pass: the frame's texture into the default framebuffer
+    // the frame as it is, then the anti-aliasing pass over it, which writes only the pixels on
+    // edges (the flat ones it discards)
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);

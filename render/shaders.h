@@ -394,7 +394,10 @@ void main() { o_color = vec4(0.02, 0.02, 0.02, 1.0); }
 // edge's mean (the edge's two ends); a pixel on the side of the nearer end that is not its own
 // takes a share 0.5 − d/(d₁ + d₂) of its neighbour across the edge (bilinear filtering blends
 // them), so long near-horizontal steps turn into ramps; and a pixel standing out of its
-// neighbourhood (sub-pixel detail) at least a share by how much. Flat regions cost five fetches.
+// neighbourhood (sub-pixel detail) at least a share by how much. Flat regions cost five fetches:
+// the frame is first copied as it is (a blit), and a flat pixel is discarded, which on llvmpipe
+// is what ends a shader early (it runs both sides of an `if`, but skips the rest of a block
+// whose pixels are all discarded).
 inline constexpr const char* kFxaaFragment = R"(#version 330 core
 in vec2 v_ndc;
 uniform sampler2D u_color;
@@ -416,7 +419,7 @@ void main() {
   float w = luma(texelFetch(u_color, max(px - ivec2(1, 0), ivec2(0)), 0).rgb);
   float lo = min(m, min(min(n, s), min(e, w))), hi = max(m, max(max(n, s), max(e, w)));
   float range = hi - lo;
-  if (range < max(0.0625, 0.125 * hi)) { o_color = vec4(cm, 1.0); return; }
+  if (range < max(0.0625, 0.125 * hi)) discard;  // the copied pixel stays
   float nw = luma(texelFetch(u_color, clamp(px + ivec2(-1, 1), ivec2(0), hi_px), 0).rgb);
   float ne = luma(texelFetch(u_color, clamp(px + ivec2(1, 1), ivec2(0), hi_px), 0).rgb);
   float sw = luma(texelFetch(u_color, clamp(px + ivec2(-1, -1), ivec2(0), hi_px), 0).rgb);
