@@ -214,8 +214,12 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
       return t.text[r][t.col("vessel")];
     };
     for (int i = 0; i < 8; ++i) sh(xd + "key Up");  // throttle: 8 × 10 % of max rpm
-    wait_telemetry(csv, 30, [&](const auto& t, std::size_t r) {
-      return num(t, r, "shaft_rpm_cmd") > 100.0 && num(t, r, "t_s") > 2.0;
+    // the rudder goes over once the ship has gained 0.3 m/s with it amidships: the turn bleeds
+    // speed, so a rudder put over a few seconds after the throttle (how soon depended on the
+    // machine's load) left too little of the rise to judge
+    wait_telemetry(csv, 40, [&](const auto& t, std::size_t r) {
+      return num(t, r, "shaft_rpm_cmd") > 100.0 &&
+             num(t, r, "speed_m_s") > num(t, 0, "speed_m_s") + 0.3;
     });
     for (int i = 0; i < 4; ++i) sh(xd + "key Right");  // rudder 20° to starboard
     double t_rudder = NAN;
@@ -282,10 +286,13 @@ TEST(DriveCli, KeysUnderXvfbSteerTheShipAndF12SavesAFrameOfSeaAndShip) {
   const auto& first = t.rows.front();
   const auto& last = t.rows[i_last];
   EXPECT_GT(last[c_rpm], 100.0) << "throttle keys had no effect";
-  EXPECT_GT(last[c_u], first[c_u] + 0.5) << "speed did not rise";
   std::size_t k = 0;
   while (k < i_last && t.rows[k][c_rud] > -1.0) ++k;
   ASSERT_LT(k, i_last) << "the rudder never went to starboard";
+  // the speed rose under the throttle, with the rudder amidships
+  EXPECT_GT(t.rows[k][c_u], first[c_u] + 0.3)
+      << "speed did not rise: " << first[c_u] << " m/s at the start, " << t.rows[k][c_u]
+      << " m/s at " << t.rows[k][c_t] << " s when the rudder went over";
   EXPECT_NEAR(last[c_rud], -20.0, 1e-6);
   ASSERT_GT(last[c_t] - t.rows[k][c_t], 15.0) << "too little simulated time after the rudder";
   const double turned = wrap180(last[c_h] - t.rows[k][c_h]);
