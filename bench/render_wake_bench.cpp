@@ -6,8 +6,11 @@
 // Family RenderWake/… (ratios against its baseline, same run, same scene):
 //   baseline_no_wake   the whole frame without wakes and whitecaps: the scene's view (ocean
 //                      animated for the eye, culled), draw, read back
-//   wake_and_foam      the same with every vessel's wake and the whitecaps (their grid
-//                      updated every frame: 192² kinematics points)
+//   wake_and_foam      the same with every vessel's wake and the whitecaps (their grid of 192²
+//                      kinematics points updated at 5 Hz of scene time, drive's rate; the frames
+//                      go forward 0.04 s each over 10 s, so that no timed frame jumps back in
+//                      time and spins the foam up again over 12 s, which a 2 s loop did every
+//                      50 frames: 6 ms of CPU a frame that no running scene has)
 //   wake_only          wakes, no whitecaps
 //   *_draw             draw + read back only (the view built once, outside the timing)
 //   wake_and_foam_fxaa the frame without MSAA, anti-aliased by the FXAA pass instead
@@ -38,7 +41,7 @@ using namespace seaway;
 constexpr int kW = 1280, kH = 720;
 
 struct WakeFixture {
-  static constexpr int kFrames = 50;  // 60 s + k × 0.04 s: a 2 s loop
+  static constexpr int kFrames = 250;  // 60 s + k × 0.04 s: a 10 s loop
   static sim::Scenario scenario(bool boxes) {
     sim::Scenario s = apps::load_app_scenario("", "");
     if (boxes) {  // every hull's visual model replaced by the old superstructure boxes
