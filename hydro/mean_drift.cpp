@@ -30,6 +30,10 @@ struct Geo {
     double len;
   };
   std::vector<Wl> wl;
+  // the displaced volume, its centroid and the waterplane's moments, r = x − ref (term V)
+  double vol = 0.0;
+  V3 rB = V3::Zero();
+  double wa = 0.0, wx = 0.0, wy = 0.0, wxx = 0.0, wyy = 0.0, wxy = 0.0;
 };
 
 Geo geometry(const DriftInput& r) {
@@ -86,6 +90,30 @@ Geo geometry(const DriftInput& r) {
       g.grad[i].push_back({idx[m], c2.x() * t1 + c2.y() * t2});
     }
   }
+  // volume, centroid and waterplane moments by the divergence theorem over the wetted panels
+  // closed by the waterplane W (z = 0, outward normal +ẑ): V = ∫_S z n_z dS, ∫_V r dV =
+  // ∫_S (r_x z, r_y z, z²/2 − z_ref z) n_z dS, and ∫_W g(x, y) dA = −∫_S g n_z dS (the field
+  // (0, 0, g) has no divergence); integrands of degree ≤ 2, so the edge-midpoint rule is exact
+  // on a flat triangle
+  {
+    V3 first = V3::Zero();
+    for (std::size_t i = 0; i < N; ++i) {
+      const auto& v = r.panel_vertices[i];
+      const double w = g.area[i] / 3.0 * g.n[i].z();
+      for (int m = 0; m < 3; ++m) {
+        const V3 x = 0.5 * (v[m] + v[(m + 1) % 3]), rr = x - r.ref_W;
+        g.vol += w * x.z();
+        first += w * V3(rr.x() * x.z(), rr.y() * x.z(), 0.5 * x.z() * x.z() - r.ref_W.z() * x.z());
+        g.wa -= w;
+        g.wx -= w * rr.x();
+        g.wy -= w * rr.y();
+        g.wxx -= w * rr.x() * rr.x();
+        g.wyy -= w * rr.y() * rr.y();
+        g.wxy -= w * rr.x() * rr.y();
+      }
+    }
+    if (g.vol > 0.0) g.rB = first / g.vol;
+  }
   // waterline: panel edges with both ends on z = 0
   for (std::size_t i = 0; i < N; ++i) {
     const auto& v = r.panel_vertices[i];
@@ -105,6 +133,28 @@ Geo geometry(const DriftInput& r) {
 V3c cross_c(const V3c& a, const V3c& b) {
   return V3c(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
              a.x() * b.y() - a.y() * b.x());
+}
+
+// Pinkster's term V (hydro/mean_drift.h; docs/physics.md "Pinkster's term V"): the mean
+// hydrostatic wrench of the second-order rotation ½Ω² for rotation amplitudes al, about the
+// reference point, world axes
+Vector6d term_v(const Geo& g, const V3c& al, double rho, double grav, double zref) {
+  Eigen::Matrix3d S;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) S(i, j) = 0.5 * (al[i] * std::conj(al[j])).real();
+  const Eigen::Matrix3d Q = 0.5 * (S - S.trace() * Eigen::Matrix3d::Identity());
+  const V3 b = Q.row(2).transpose();  // ∇(Q r)₃ (= Q ẑ, Q symmetric)
+  // ∫_W (Q r)₃ dA, ∫_W (Q r)₃ r_x dA, ∫_W (Q r)₃ r_y dA with r_z = −z_ref on W
+  const double rz = -zref;
+  const double f0 = b.x() * g.wx + b.y() * g.wy + b.z() * rz * g.wa;
+  const double fx = b.x() * g.wxx + b.y() * g.wxy + b.z() * rz * g.wx;
+  const double fy = b.x() * g.wxy + b.y() * g.wyy + b.z() * rz * g.wy;
+  const double rg = rho * grav;
+  const V3 M0 = rg * g.vol * g.rB.cross(V3::UnitZ());
+  Vector6d out = Vector6d::Zero();
+  out[2] = -rg * f0;
+  out.tail<3>() = rg * g.vol * g.rB.cross(b) - rg * V3(fy, -fx, 0.0) - Q * M0;
+  return out;
 }
 
 // the tangential gradient of the panel values φ at panel i
@@ -128,12 +178,24 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
   auto init = [&](DriftTable& t) {
     t.far_field.assign(nb, std::vector<Vector6d>(nw, Vector6d::Zero()));
     t.far_field_conserving = t.far_field;
-    if (d.near_field) t.near_field = t.far_field;
+    if (d.near_field) t.near_field = t.near_field_rotation = t.far_field;
     t.energy_residual.assign(nb, std::vector<double>(nw, 0.0));
     t.motions.assign(nb, std::vector<Vector6c>(nw, Vector6c::Zero()));
   };
   init(out.fixed);
   if (d.has_mass) init(out.free);
+  const bool prescribed = !d.prescribed_motions.empty();
+  if (prescribed) {
+    bool ok = d.has_mass && d.prescribed_motions.size() == nb;
+    for (const auto& row : d.prescribed_motions) ok = ok && row.size() == nw;
+    if (!ok)
+      throw Error(where +
+                  ": mean drift: prescribed_motions: needs has_mass (the stiffness) and one "
+                  "motion per heading and frequency");
+  }
+  if (!d.incident_wave && !prescribed)
+    throw Error(where + ": mean drift: incident_wave off needs prescribed_motions");
+  const double inc = d.incident_wave ? 1.0 : 0.0;
 
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = r.omegas_rad_s[iw], K = w * w / g;
@@ -161,7 +223,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         for (int k = 0; k < 9; ++k) {
           const V3& q = geo.q[i][k];
           const V3 x = q - r.ref_W;
-          Dq(9 * i + k, h) = cd(0.0, g / w) *
+          Dq(9 * i + k, h) = inc * cd(0.0, g / w) *
                              std::exp(cd(K * q.z(), -K * (x.x() * cb + x.y() * sb))) * kn *
                              geo.area[i] / 9.0;
         }
@@ -205,7 +267,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       for (std::size_t i = 0; i < Nb; ++i) {
         const V3 x = geo.c[i] - r.ref_W;
         const cd p =
-            cd(0.0, g / w) * std::exp(cd(K * geo.c[i].z(), -K * (x.x() * cb + x.y() * sb)));
+            inc * cd(0.0, g / w) * std::exp(cd(K * geo.c[i].z(), -K * (x.x() * cb + x.y() * sb)));
         phiI(i) = p;
         gradI[i] = p * V3c(cd(0.0, -K * cb), cd(0.0, -K * sb), K);
         dnI(i) = geo.n[i].cast<cd>().dot(gradI[i]);  // (Eigen's dot conjugates its first)
@@ -215,20 +277,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       for (int k = 0; k < 6; ++k) {
         cd s = 0.0;
         for (std::size_t i = 0; i < Nb; ++i)
-          s += (phiI(i) + phi(i, 6 + h)) * geo.gn[i][k] * geo.area[i];
+          s += (phiI(i) + inc * phi(i, 6 + h)) * geo.gn[i][k] * geo.area[i];
         X[k] = cd(0.0, w * rho) * s;
       }
       for (int cond = 0; cond < (d.has_mass ? 2 : 1); ++cond) {
         DriftTable& T = cond == 0 ? out.fixed : out.free;
         Vector6c xi = Vector6c::Zero();
-        if (cond == 1) {
+        if (cond == 1 && prescribed) {
+          xi = d.prescribed_motions[h][iw];
+        } else if (cond == 1) {
           const Eigen::Matrix<cd, 6, 6> Asys =
               -w * w * d.mass.cast<cd>() + Z + d.stiffness.cast<cd>();
           xi = Asys.partialPivLu().solve(X);
         }
         T.motions[h][iw] = xi;
         // disturbance potential and its normal derivative
-        Eigen::VectorXcd phD = phi.col(6 + h);
+        Eigen::VectorXcd phD = inc * phi.col(6 + h);
         Eigen::VectorXcd dnD = -dnI;
         for (int j = 0; j < 6; ++j) {
           const cd u = cd(0.0, w) * xi[j];
@@ -351,7 +415,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           const std::size_t i = s.panel;
           const V3 x = s.mid - r.ref_W;
           const cd pI =
-              cd(0.0, g / w) * std::exp(cd(K * s.mid.z(), -K * (x.x() * cb + x.y() * sb)));
+              inc * cd(0.0, g / w) * std::exp(cd(K * s.mid.z(), -K * (x.x() * cb + x.y() * sb)));
           const cd pD = phD(i) + (s.mid - geo.c[i]).cast<cd>().dot(gradD[i]);
           const cd zeta = cd(0.0, -w / g) * (pI + pD);
           const cd X3 = xt.z() + cross_c(al, x.cast<cd>()).z();
@@ -359,12 +423,20 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           if (nh.norm() < 1e-9) continue;
           add(s.mid, -0.25 * rho * g * std::norm(zeta - X3) * s.len * geo.n[i] / nh.norm());
         }
-        // IV: ½ Re{α × conj(W⁽¹⁾)}, W⁽¹⁾ = −ω² M ξ
+        // IV: ½ Re{α × conj(W⁽¹⁾)}, W⁽¹⁾ = −ω² M ξ (prescribed motions: the pressure's first-
+        // order wrench X − Z ξ − C ξ, which the equation of motion makes −ω² M ξ)
         if (cond == 1) {
-          const Vector6c W1 = -w * w * d.mass.cast<cd>() * xi;
+          const Vector6c W1 = prescribed ? Vector6c(X - Z * xi - d.stiffness.cast<cd>() * xi)
+                                         : Vector6c(-w * w * d.mass.cast<cd>() * xi);
           const V3c F1 = W1.head<3>(), M1 = W1.tail<3>();
           Fn.head<3>() += 0.5 * cross_c(al, F1.conjugate()).real();
           Fn.tail<3>() += 0.5 * cross_c(al, M1.conjugate()).real();
+          // V: the second-order rotation's hydrostatic wrench (heave, roll, pitch)
+          if (d.second_order_rotation) {
+            const Vector6d Fv = term_v(geo, al, rho, g, r.ref_W.z());
+            T.near_field_rotation[h][iw] = Fv;
+            Fn += Fv;
+          }
         }
         T.near_field[h][iw] = Fn;
       }

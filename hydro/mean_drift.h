@@ -30,12 +30,20 @@
 // Near field (Pinkster 1980, "Low frequency second order wave exciting forces on floating
 // structures", thesis TU Delft, ch. 3; Pinkster & van Oortmerssen 1977), all six components:
 //   F = −¼ρg ∮_WL |ζ_r|² n/|n_h| dl + ¼ρ ∫_S |∇φ|² n dS + ½ρ ∫_S Re{X · conj(iω∇φ)} n dS
-//       + ½ Re{α × conj(F⁽¹⁾)},
+//       + ½ Re{α × conj(F⁽¹⁾)} + F_V,
 // n into the fluid, n_h its horizontal part, φ = φ_I + φ_D the total potential,
 // ζ_r = −(iω/g)φ − X₃ the relative elevation on the waterline, X = ξ + α × (x − x_ref) the
 // first-order displacement, F⁽¹⁾ = −ω² M ξ (inertia); moments alike with (x − x_ref) × n and
-// α × M⁽¹⁾. The second-order hydrostatic term of the rotation (Pinkster's term V, heave, roll and
-// pitch of the free body only) is left out. ∇φ on a constant panel: the tangential part by
+// α × M⁽¹⁾; moments about the body's moving reference point, world axes. F_V (Pinkster's term V)
+// is the mean hydrostatic force of the second-order part of the rotation, R = e^{[α×]} ≈ I + Ω +
+// ½Ω² (the rotation vector; Ω r = α × r), with Q = mean ½Ω² = ½(S − tr S I), S_ij = ½Re(α_i α_j*):
+//   F_V = −ρg ẑ ∫_W (Q r)₃ dA,
+//   M_V = ρg V r_B × (Q ẑ) − ρg ∫_W (Q r)₃ (r × ẑ) dA − Q M⁽⁰⁾,  M⁽⁰⁾ = ρg V r_B × ẑ,
+// r = x − x_ref, W the waterplane, V and r_B the displaced volume and its centroid (the
+// derivation: docs/physics.md "Pinkster's term V"; V, r_B and the waterplane moments from the
+// wetted panels by the divergence theorem, exact on flat panels). Heave, roll and pitch (its
+// horizontal force vanishes identically; its yaw moment with the body at equilibrium, r_B under
+// the reference point). ∇φ on a constant panel: the tangential part by
 // weighted least squares of φ over the neighbouring panels (the 8 nearest with normals within
 // 72°), the normal part from the boundary condition; ∇φ_I analytically. First order in the
 // panel size.
@@ -66,6 +74,17 @@ struct MeanDriftOptions {
   /// false) only the fixed body is computed.
   bool has_mass = false;
   Matrix6d mass = Matrix6d::Zero(), stiffness = Matrix6d::Zero();
+  /// Pinkster's term V (the second-order rotation's hydrostatic force) in the free body's near
+  /// field; false leaves it out (a comparison: docs/validation.md §6d).
+  bool second_order_rotation = true;
+  /// Prescribed motions [heading][ω] (per unit amplitude; tests and studies of a body moved on a
+  /// given path): when not empty the "free" table uses them instead of the equation of motion,
+  /// and term IV's first-order wrench is the pressure's, X − (−ω²A + iωB) ξ − C ξ (C =
+  /// `stiffness`; has_mass must be true, `mass` is not used).
+  std::vector<std::vector<Vector6c>> prescribed_motions;
+  /// false: no incident wave (nor the scattered one): the radiation of the prescribed motions
+  /// alone (with prescribed_motions).
+  bool incident_wave = true;
 };
 
 /// One body condition's drift, [heading][ω] (the panel result's axes).
@@ -77,6 +96,8 @@ struct DriftTable {
   std::vector<std::vector<Vector6d>> far_field_conserving;
   /// near field, all six (empty when near_field is off)
   std::vector<std::vector<Vector6d>> near_field;
+  /// its term V alone (included in near_field; zero for the fixed body)
+  std::vector<std::vector<Vector6d>> near_field_rotation;
   /// optical-theorem residual |∫|f|² + 2√(2π/K) Re(e^{−iπ/4} f(β))| / ∫|f|² (check)
   std::vector<std::vector<double>> energy_residual;
   /// the motions used, per unit amplitude [m/m, rad/m] (zero for the fixed body)
