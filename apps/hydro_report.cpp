@@ -159,18 +159,14 @@ std::vector<GnuplotScript> hydro_plots(const HydroStudy& st, const std::string& 
     for (std::size_t h = 0; h < db.headings_rad.size(); ++h)
       if (std::abs(db.headings_rad[h] - M_PI) < std::abs(db.headings_rad[hh] - M_PI)) hh = h;
     std::vector<std::vector<double>> rows;
-    // the free body's near field: surge, sway and yaw only (its heave, roll and pitch lack
-    // Pinkster's term V, docs/physics.md "Mean drift": not drawn, NaN gaps, nor exported)
+    // the free body's near field in all six (with Pinkster's term V, docs/physics.md)
     const std::vector<std::vector<std::vector<Vector6d>>> tabs = {
         sd.drift_far_field, sd.drift_far_field_fixed, sd.drift_near_field_fixed,
         sd.drift_near_field};
     for (std::size_t k = 0; k < db.excitation_omegas_rad_s.size(); ++k) {
       std::vector<double> row{db.excitation_omegas_rad_s[k]};
       for (std::size_t j = 0; j < tabs.size(); ++j)
-        for (int i = 0; i < 6; ++i) {
-          const bool gap = j == 3 && (i >= 2 && i <= 4);
-          row.push_back(gap ? std::nan("") : tabs[j].empty() ? 0.0 : tabs[j][hh][k][i]);
-        }
+        for (int i = 0; i < 6; ++i) row.push_back(tabs[j].empty() ? 0.0 : tabs[j][hh][k][i]);
       rows.push_back(row);
     }
     char b[96];

@@ -603,9 +603,10 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     write_file_atomic(path(".pot"), os.str());
     out.push_back(path(".pot"));
   }
-  // (no <stem>.9: the free body's near field lacks Pinkster's term V in heave, roll and pitch,
-  // docs/physics.md "Mean drift" — so only the far field of the free body is written)
+  // (<stem>.9, the free body's near field, complete in all six since Pinkster's term V is in
+  // it: docs/physics.md "Pinkster's term V")
   write_drift(".8", s.drift_far_field, true);
+  write_drift(".9", s.drift_near_field, false);
   write_drift("_fixed.8", s.drift_far_field_fixed, true);
   write_drift("_fixed.9", s.drift_near_field_fixed, false);
   return out;

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "buoyancy/hull_generators.h"
+#include "buoyancy/hydrostatics.h"
 #include "config/hull_json.h"
 #include "hydro/mean_drift.h"
 #include "hydro/panel_method.h"
@@ -195,6 +196,68 @@ TEST(MeanDrift, HemisphereFarFieldAgreesWithNearFieldFixedAndFree) {
   // long waves (ka 0.25): the free body moves with the wave and scatters almost nothing
   EXPECT_LT(std::abs(sd.drift_far_field[1][0][0]),
             0.01 * std::abs(sd.drift_far_field_fixed[1][0][0]));
+}
+
+// The free floating hemisphere's vertical drift (heave) with and without Pinkster's term V, head
+// seas. There is no far-field answer for heave, and no published vertical drift of the floating
+// hemisphere is in shared/reference (none is compared with). What is checked: term V of this
+// axisymmetric body with G on its axis is the closed form −¼ ρ g A_wp z_G (|α₁|² + |α₂|²)
+// (hydro/mean_drift.h with r_B and the waterplane centroid on the axis: only Q₃₃ = −¼(|α₁|² +
+// |α₂|²) survives), A_wp = πR² within the 1 % of the polygonal waterline; and in head seas its roll
+// and the roll of the whole near field vanish (≤ 0.3 % of |V₃| R and 1 % of the pitch drift, the
+// mesh is not exactly mirror-symmetric). The numbers, with and without term V, are printed for
+// docs/validation.md §6d. (Its exactness is tests/hydro/mean_drift_hydrostatic_test.cpp.)
+TEST(MeanDrift, FreeHemisphereVerticalDriftWithTermV) {
+  const buoyancy::Hull hull = config::load_hull("hemisphere_panel");
+  const buoyancy::Equilibrium eq = buoyancy::solve_equilibrium(hull.mesh_H, hull.mass_kg, hull.cg_H,
+                                                               hull.water_density_kg_m3, kG);
+  const Eigen::Isometry3d pose = buoyancy::attitude_pose(eq.hydrostatics.attitude);
+  buoyancy::TriMesh mesh_W = hull.mesh_H;
+  for (auto& v : mesh_W.vertices) v = pose * v;
+  const Eigen::Vector3d G_W = pose * hull.cg_H;
+  PanelMethodOptions o;
+  o.omegas_rad_s = {0.5, 0.7, 1.0, 1.3, 1.5, 1.7, 2.0};
+  o.headings_rad = {kPi};
+  o.zero_frequency = o.infinite_frequency = false;
+  o.keep_potentials = true;
+  o.density_kg_m3 = hull.water_density_kg_m3;
+  const PanelResult r = solve_panel_method(mesh_W, G_W, o, "hemisphere");
+  Matrix6d T = Matrix6d::Zero();
+  T.block<3, 3>(0, 0) = T.block<3, 3>(3, 3) = pose.linear();
+  MeanDriftOptions d;
+  d.has_mass = true;
+  d.mass = T * hull.mass_matrix() * T.transpose();
+  d.stiffness = eq.hydrostatics.stiffness;
+  const MeanDrift with = mean_drift(drift_input(r, o), d, "hemisphere");
+  d.second_order_rotation = false;
+  const MeanDrift without = mean_drift(drift_input(r, o), d, "hemisphere");
+  double R = 0.0;  // the waterline radius
+  for (const auto& v : mesh_W.vertices)
+    if (std::abs(v.z()) < 1e-6) R = std::max(R, std::hypot(v.x() - G_W.x(), v.y() - G_W.y()));
+  const double rho = hull.water_density_kg_m3;
+  for (std::size_t i = 0; i < o.omegas_rad_s.size(); ++i) {
+    const Vector6d& N = with.free.near_field[0][i];
+    const Vector6d& N0 = without.free.near_field[0][i];
+    const Vector6d& V = with.free.near_field_rotation[0][i];
+    const Vector6c& xi = with.free.motions[0][i];
+    const double closed =
+        -0.25 * rho * kG * kPi * R * R * G_W.z() * (std::norm(xi[3]) + std::norm(xi[4]));
+    std::printf(
+        "free hemisphere w %.2f: |xi3| %.3f |xi5| %.4f  heave near field %.1f N/m2 (without term V "
+        "%.1f; term V %.1f, closed form %.1f)  pitch %.1f (without V %.1f) roll %.2g  fixed heave "
+        "%.1f\n",
+        o.omegas_rad_s[i], std::abs(xi[2]), std::abs(xi[4]), N[2], N0[2], V[2], closed, N[4], N0[4],
+        N[3], with.fixed.near_field[0][i][2]);
+    EXPECT_NEAR(V[2], closed, 0.01 * std::abs(closed) + 1e-9);
+    EXPECT_NEAR(N[2] - N0[2], V[2], 1e-9 * std::max(1.0, std::abs(N[2])));
+    // (the mesh is not exactly mirror-symmetric: small roll and yaw motions, and term V's roll
+    // from the pitch × yaw product, measured ≤ 1.4e-3 of |V₃| R)
+    EXPECT_LT(std::abs(V[3]), 3e-3 * std::max(1.0, std::abs(V[2]) * R));
+    EXPECT_LT(std::abs(N[3]), 0.01 * std::max(std::abs(N[4]), 1.0));
+    // the horizontal components do not see term V
+    EXPECT_EQ(N[0], N0[0]);
+    EXPECT_EQ(N[1], N0[1]);
+  }
 }
 
 }  // namespace

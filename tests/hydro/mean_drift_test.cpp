@@ -101,11 +101,10 @@ TEST(MeanDrift, WamitDriftFilesAreNormalised) {
   std::filesystem::create_directories(dir);
   const double L = 2.0;
   const auto files = config::write_wamit(db, dir / "b", L);
-  // the free body's near field is not written (docs/validation.md §6d): no b.9
-  EXPECT_FALSE(std::filesystem::exists(dir / "b.9"));
-  std::ifstream in8(dir / "b.8"), in9(dir / "b_fixed.9");
-  ASSERT_TRUE(in8.good() && in9.good());
-  int n8 = 0, n9 = 0;
+  // the free body's near field (with Pinkster's term V) as b.9, the fixed body's as b_fixed.9
+  std::ifstream in8(dir / "b.8"), in9(dir / "b_fixed.9"), in9f(dir / "b.9");
+  ASSERT_TRUE(in8.good() && in9.good() && in9f.good());
+  int n8 = 0, n9 = 0, n9f = 0;
   double per, b1, b2, mod, pha, re, im;
   int i;
   while (in8 >> per >> b1 >> b2 >> i >> mod >> pha >> re >> im) {
@@ -118,8 +117,14 @@ TEST(MeanDrift, WamitDriftFilesAreNormalised) {
     EXPECT_NEAR(mod, std::abs(re), 1e-12);
   }
   while (in9 >> per >> b1 >> b2 >> i >> mod >> pha >> re >> im) ++n9;
+  while (in9f >> per >> b1 >> b2 >> i >> mod >> pha >> re >> im) {
+    ++n9f;
+    EXPECT_NEAR(re, f[i - 1] / (db.density_kg_m3 * db.gravity_m_s2 * (i <= 3 ? L : L * L)),
+                1e-6 * std::abs(re));
+  }
   EXPECT_EQ(n8, 3);
   EXPECT_EQ(n9, 6);
+  EXPECT_EQ(n9f, 6);
   std::filesystem::remove_all(dir);
 }
 
