@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "ocean/dispersion.h"
 
 namespace seaway::hydro {
 namespace {
@@ -197,8 +198,21 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
     throw Error(where + ": mean drift: incident_wave off needs prescribed_motions");
   const double inc = d.incident_wave ? 1.0 : 0.0;
 
+  // finite depth h: the propagating wavenumber k₀ (k₀ tanh k₀h = K) and the vertical
+  // eigenfunction Z(z) = cosh k₀(z+h)/cosh k₀h with ∂_z Z = k₀ tanh k₀(z+h) Z (hydro/mean_drift.h)
+  const bool fd = r.depth_m > 0.0 && std::isfinite(r.depth_m);
+  const double hd = fd ? r.depth_m : 0.0;
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = r.omegas_rad_s[iw], K = w * w / g;
+    const double kw = fd ? ocean::wavenumber(w, hd, g) : K;  // k₀ (deep: K)
+    auto vert = [&](double z) {                              // Z(z), stable for large k₀h
+      return (std::exp(kw * z) + std::exp(-kw * (z + 2.0 * hd))) / (1.0 + std::exp(-2.0 * kw * hd));
+    };
+    auto tz = [&](double z) { return std::tanh(kw * (z + hd)); };
+    // E(q) or e^{−iK…} at a point: deep e^{Kz + i phase}, finite Z(z) e^{i k₀-phase}
+    auto wave = [&](double z, double phase) {
+      return fd ? vert(z) * std::exp(cd(0.0, kw * phase)) : std::exp(cd(K * z, K * phase));
+    };
     const Eigen::MatrixXcd& phi = r.body_potentials[iw];
     // The Kochin function H(θ) = ∫ (∂φ_D/∂n E − φ_D ∂E/∂n) dS panel by panel with the 9-point
     // rule (the centroids q of the 3×3 sub-triangles): K × panel size reaches 1 at the waterline,
@@ -214,6 +228,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
     for (int k = 0; k < nt; ++k) twiddle[k] = std::exp(cd(0.0, dth * k));
     Eigen::MatrixXcd E0(nt, Nb), Hinc(nt, nb);
     std::vector<V3c> E1(std::size_t(nt) * Nb);
+    // finite depth: ∂E/∂ζ = k₀ tanh k₀(ζ+h) E varies across a panel: the moments of t E too
+    Eigen::MatrixXcd E0t(fd ? nt : 0, fd ? Nb : 0);
+    std::vector<V3c> E1t(fd ? std::size_t(nt) * Nb : 0);
     // the incident normal derivative at the quadrature points × area / 9, per heading
     Eigen::MatrixXcd Dq(9 * Nb, nb);
     for (std::size_t h = 0; h < nb; ++h) {
@@ -223,6 +240,13 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         for (int k = 0; k < 9; ++k) {
           const V3& q = geo.q[i][k];
           const V3 x = q - r.ref_W;
+          if (fd) {
+            const cd knq =
+                cd(kw * tz(q.z()) * geo.n[i].z(), -kw * (geo.n[i].x() * cb + geo.n[i].y() * sb));
+            Dq(9 * i + k, h) = inc * cd(0.0, g / w) * wave(q.z(), -(x.x() * cb + x.y() * sb)) *
+                               knq * geo.area[i] / 9.0;
+            continue;
+          }
           Dq(9 * i + k, h) = inc * cd(0.0, g / w) *
                              std::exp(cd(K * q.z(), -K * (x.x() * cb + x.y() * sb))) * kn *
                              geo.area[i] / 9.0;
@@ -234,18 +258,27 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       for (int t = 0; t < nt; ++t) {
         const double th = dth * t, ct = std::cos(th), st = std::sin(th);
         for (std::size_t i = 0; i < Nb; ++i) {
-          cd e0 = 0.0;
-          V3c e1 = V3c::Zero();
+          cd e0 = 0.0, e0t = 0.0;
+          V3c e1 = V3c::Zero(), e1t = V3c::Zero();
           for (int k = 0; k < 9; ++k) {
             const V3& q = geo.q[i][k];
             const V3 x = q - r.ref_W;
-            const cd e = std::exp(cd(K * q.z(), K * (x.x() * ct + x.y() * st)));
+            const cd e = wave(q.z(), x.x() * ct + x.y() * st);
             eq(9 * i + k) = e;
             e0 += e;
             e1 += e * (q - geo.c[i]).cast<cd>();
+            if (fd) {
+              const double tq = tz(q.z());
+              e0t += tq * e;
+              e1t += tq * e * (q - geo.c[i]).cast<cd>();
+            }
           }
           E0(t, i) = e0 / 9.0;
           E1[std::size_t(t) * Nb + i] = e1 / 9.0;
+          if (fd) {
+            E0t(t, i) = e0t / 9.0;
+            E1t[std::size_t(t) * Nb + i] = e1t / 9.0;
+          }
         }
         Hinc.row(t) = eq * Dq;
       }
@@ -266,10 +299,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       std::vector<V3c> gradI(Nb);
       for (std::size_t i = 0; i < Nb; ++i) {
         const V3 x = geo.c[i] - r.ref_W;
-        const cd p =
-            inc * cd(0.0, g / w) * std::exp(cd(K * geo.c[i].z(), -K * (x.x() * cb + x.y() * sb)));
+        const cd p = inc * cd(0.0, g / w) * wave(geo.c[i].z(), -(x.x() * cb + x.y() * sb));
         phiI(i) = p;
-        gradI[i] = p * V3c(cd(0.0, -K * cb), cd(0.0, -K * sb), K);
+        gradI[i] = p * V3c(cd(0.0, -kw * cb), cd(0.0, -kw * sb), fd ? kw * tz(geo.c[i].z()) : K);
         dnI(i) = geo.n[i].cast<cd>().dot(gradI[i]);  // (Eigen's dot conjugates its first)
       }
       // excitation X = −∫ p n dS = iωρ ∫ (φ_I + φ_S) n dS
@@ -300,7 +332,15 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           for (std::size_t i = 0; i < Nb; ++i) dnD(i) += u * geo.gn[i][j];
         }
         // --- far field (Maruo 1960, Newman 1967) ---
-        const cd ff = (w / g) * std::sqrt(K / (2.0 * kPi)) * std::exp(cd(0.0, kPi / 4));
+        // finite depth: G's far field −2πi c Z(z) Z(ζ) H₀⁽²⁾(k₀R) (hydro/green_function_depth.h)
+        // gives f = (ω/g) c / √(2πk₀) e^{iπ/4} H (deep: c = k₀ = K)
+        double cfd = K;
+        if (fd) {
+          const double e2 = std::exp(-2.0 * kw * hd), sech2 = 4.0 * e2 / ((1.0 + e2) * (1.0 + e2));
+          cfd = kw * kw / (K + hd * kw * kw * sech2);
+        }
+        const cd ff = fd ? (w / g) * cfd / std::sqrt(2.0 * kPi * kw) * std::exp(cd(0.0, kPi / 4))
+                         : (w / g) * std::sqrt(K / (2.0 * kPi)) * std::exp(cd(0.0, kPi / 4));
         // per panel: the normal velocity of the motion at the centroid and of the rotation
         // across the panel, and the tangential gradient of φ_D
         std::vector<cd> un(Nb);
@@ -313,7 +353,8 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           grad[i] = tangential_gradient(geo, phD, i);
         }
         // the panel sum of H at one direction from the moments e0, e1 (the incident part apart)
-        auto kochin = [&](double ct, double st, std::size_t i, const cd& e0, const V3c& e1) {
+        auto kochin = [&](double ct, double st, std::size_t i, const cd& e0, const V3c& e1,
+                          const cd& e0t, const V3c& e1t) {
           const V3 n = geo.n[i];
           const cd kap = cd(K * n.z(), K * (n.x() * ct + n.y() * st));
           // Σ u_rot · ((q − c) × n) E(q) / 9 = u_rot · (e1 × n)
@@ -321,6 +362,11 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
                         e1.x() * n.y() - e1.y() * n.x());
           const cd dn = un[i] * e0 + urot.cwiseProduct(e1n).sum();
           const cd ph = phD(i) * e0 + grad[i].cwiseProduct(e1).sum();
+          if (fd) {  // ∂E/∂n = (k₀ t(ζ) n_z + i k₀ n_h · (cos θ, sin θ)) E
+            const cd pht = phD(i) * e0t + grad[i].cwiseProduct(e1t).sum();
+            return (dn - cd(0.0, kw * (n.x() * ct + n.y() * st)) * ph - kw * n.z() * pht) *
+                   geo.area[i];
+          }
           return (dn - kap * ph) * geo.area[i];
         };
         Eigen::VectorXcd f(nt), fp(nt);
@@ -328,7 +374,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           const double th = dth * t, ct = std::cos(th), st = std::sin(th);
           cd H = -Hinc(t, h);
           for (std::size_t i = 0; i < Nb; ++i)
-            H += kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i]);
+            H += fd ? kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i], E0t(t, i),
+                             E1t[std::size_t(t) * Nb + i])
+                    : kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i], 0.0, V3c::Zero());
           f(t) = ff * H;
         }
         // f(β) the same sums at θ = β; f′ (for the yaw moment) by differentiating the
@@ -336,17 +384,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         // reach about K × the body's radius, far below nt/2)
         cd Hb = 0.0;
         for (std::size_t i = 0; i < Nb; ++i) {
-          cd e0 = 0.0, ei = 0.0;
-          V3c e1 = V3c::Zero();
+          cd e0 = 0.0, ei = 0.0, e0t = 0.0;
+          V3c e1 = V3c::Zero(), e1t = V3c::Zero();
           for (int k = 0; k < 9; ++k) {
             const V3& qp = geo.q[i][k];
             const V3 x = qp - r.ref_W;
-            const cd eq = std::exp(cd(K * qp.z(), K * (x.x() * cb + x.y() * sb)));
+            const cd eq = wave(qp.z(), x.x() * cb + x.y() * sb);
             e0 += eq / 9.0;
             e1 += eq * (qp - geo.c[i]).cast<cd>() / 9.0;
             ei += eq * Dq(9 * i + k, h);
+            if (fd) {
+              const double tq = tz(qp.z());
+              e0t += tq * eq / 9.0;
+              e1t += tq * eq * (qp - geo.c[i]).cast<cd>() / 9.0;
+            }
           }
-          Hb += kochin(cb, sb, i, e0, e1) - ei;
+          Hb += kochin(cb, sb, i, e0, e1, e0t, e1t) - ei;
         }
         // c_m = (1/nt) Σ_t f_t e^{−imθ_t}, m = 0 … nt−1 (m > nt/2 stands for m − nt), and
         // f′(θ) = Σ_m i m c_m e^{imθ} (the Nyquist term, which has no derivative, left out);
@@ -377,15 +430,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           Im += (fp(t) * std::conj(f(t))).imag() * dth;
         }
         const cd em = std::exp(cd(0.0, -kPi / 4));
-        const double cross = 2.0 * std::sqrt(2.0 * kPi / K) * (em * fb).real();
+        const double cross = 2.0 * std::sqrt(2.0 * kPi / kw) * (em * fb).real();
+        // finite depth: every momentum flux × γ = 1 + 2k₀h/sinh 2k₀h = 2c_g/c_p (the depth
+        // integral of the flux of waves with the vertical structure Z; docs/physics.md "Mean
+        // drift in finite depth"), K → k₀ in the stationary-phase factors; deep: γ = 1
+        const double gam =
+            fd ? 1.0 + (2.0 * kw * hd > 700.0 ? 0.0 : 2.0 * kw * hd / std::sinh(2.0 * kw * hd))
+               : 1.0;
+        const double rg = gam * rho * g;
         Vector6d F = Vector6d::Zero();
-        F[0] = -(rho * g / 4.0) * (I2c + cb * cross);
-        F[1] = -(rho * g / 4.0) * (I2s + sb * cross);
-        F[5] = (rho * g / K) *
-               (0.25 * Im - 0.5 * std::sqrt(2.0 * kPi / K) * (cd(0.0, 1.0) * em * fbp).real());
+        F[0] = -(rg / 4.0) * (I2c + cb * cross);
+        F[1] = -(rg / 4.0) * (I2s + sb * cross);
+        F[5] = (rg / kw) *
+               (0.25 * Im - 0.5 * std::sqrt(2.0 * kPi / kw) * (cd(0.0, 1.0) * em * fbp).real());
         T.far_field[h][iw] = F;
-        F[0] = (rho * g / 4.0) * (cb * I2 - I2c);
-        F[1] = (rho * g / 4.0) * (sb * I2 - I2s);
+        F[0] = (rg / 4.0) * (cb * I2 - I2c);
+        F[1] = (rg / 4.0) * (sb * I2 - I2s);
         T.far_field_conserving[h][iw] = F;
         T.energy_residual[h][iw] = I2 > 0 ? std::abs(I2 + cross) / I2 : 0.0;
 
@@ -414,8 +474,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         for (const auto& s : geo.wl) {
           const std::size_t i = s.panel;
           const V3 x = s.mid - r.ref_W;
-          const cd pI =
-              inc * cd(0.0, g / w) * std::exp(cd(K * s.mid.z(), -K * (x.x() * cb + x.y() * sb)));
+          const cd pI = inc * cd(0.0, g / w) * wave(s.mid.z(), -(x.x() * cb + x.y() * sb));
           const cd pD = phD(i) + (s.mid - geo.c[i]).cast<cd>().dot(gradD[i]);
           const cd zeta = cd(0.0, -w / g) * (pI + pD);
           const cd X3 = xt.z() + cross_c(al, x.cast<cd>()).z();

@@ -1,10 +1,11 @@
 #pragma once
 // Mean (second-order, time-averaged) wave drift forces in regular waves from the solved
 // potentials of the 3D panel method (hydro/panel_method.h, PanelMethodOptions::keep_potentials,
-// drift_input()), deep water, zero speed, per heading and frequency, for the body fixed and freely
-// floating. Per unit wave amplitude squared [N/m², N m/m²], world axes at equilibrium, about the
-// panel method's reference point. Time dependence e^{iωt}; the time average of Re{a e^{iωt}} Re{b
-// e^{iωt}} is ½ Re(a b*). The derivations are in docs/physics.md, "Mean drift".
+// drift_input()), deep water or finite depth, zero speed, per heading and frequency, for the body
+// fixed and freely floating. Per unit wave amplitude squared [N/m², N m/m²], world axes at
+// equilibrium, about the panel method's reference point. Time dependence e^{iωt}; the time average
+// of Re{a e^{iωt}} Re{b e^{iωt}} is ½ Re(a b*). The derivations are in docs/physics.md, "Mean
+// drift".
 //
 // The disturbance potential φ_D = φ_S + Σ_j iω ξ_j φ_j (scattered plus radiated with the motion
 // ξ; fixed body: ξ = 0). Free body: ξ = [−ω²(M + A) + iωB + C]⁻¹ (X_FK + X_sc), M the rigid-body
@@ -21,6 +22,14 @@
 //   F_x = −(ρg/4) [∫₀^{2π} |f|² cos θ dθ + 2 √(2π/K) cos β Re(e^{−iπ/4} f(β))],
 //   F_y = −(ρg/4) [∫₀^{2π} |f|² sin θ dθ + 2 √(2π/K) sin β Re(e^{−iπ/4} f(β))],
 //   M_z = (ρg/K) [¼ ∫₀^{2π} Im(f′ f*) dθ − ½ √(2π/K) Re(i e^{−iπ/4} f′(β))].
+// Finite depth h (DriftInput::depth_m): k₀ tanh k₀h = K replaces K in the phases and the
+// stationary-phase factors, E = Z(ζ) e^{ik₀(ξ cos θ + η sin θ)} with Z = cosh k₀(ζ+h)/cosh k₀h,
+// f = (ω/g) c/√(2πk₀) e^{iπ/4} H with c = k₀²/(K + h k₀² sech² k₀h) (G's far field −2πi c Z Z
+// H₀⁽²⁾(k₀R)), and the depth integral of every momentum and angular-momentum flux of waves with
+// the structure Z multiplies the deep formulas above by γ = 1 + 2k₀h/sinh 2k₀h (= 2c_g/c_p):
+//   F_x = −(γρg/4)[∫|f|² cos θ dθ + 2√(2π/k₀) cos β Re(e^{−iπ/4} f(β))],  M_z = (γρg/k₀)[…];
+// the near field takes φ_I = (ig/ω) Z(z) e^{−ik₀(…)} and ∇φ_I = (−ik₀ cos β, −ik₀ sin β, k₀ tanh
+// k₀(z+h)) φ_I, otherwise unchanged (docs/physics.md "Mean drift in finite depth").
 // Energy conservation (no damping but radiation) makes ∫|f|² dθ + 2√(2π/K) Re(e^{−iπ/4} f(β))
 // vanish (the optical theorem); its size relative to ∫|f|² is reported as a check, and with it
 // F_x = (ρg/4) ∫|f|² (cos β − cos θ) dθ, the form Newman (1967) gives.
@@ -65,6 +74,7 @@ struct DriftInput {
   Eigen::Vector3d ref_W = Eigen::Vector3d::Zero();  ///< reference point [m]
   std::vector<double> omegas_rad_s, headings_rad;
   double density_kg_m3 = 1025.0, gravity_m_s2 = 9.81;
+  double depth_m = 0.0;  ///< water depth h [m]: ≤ 0 or ∞ deep water; the seabed z = −h
 };
 
 struct MeanDriftOptions {

@@ -938,12 +938,8 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
 }
 
 DriftInput drift_input(const PanelResult& r, const PanelMethodOptions& o) {
-  // the mean drift of hydro/mean_drift.h is deep-water (its incident wave and Kochin function):
-  // a finite-depth solve is refused rather than given a deep-water answer
-  if (o.depth_m > 0.0 && std::isfinite(o.depth_m))
-    throw Error("panel method: mean drift: not implemented in finite depth (depth_m " +
-                std::to_string(o.depth_m) + " m): hydro/mean_drift.h is deep-water only");
   DriftInput in;
+  in.depth_m = o.depth_m > 0.0 && std::isfinite(o.depth_m) ? o.depth_m : 0.0;
   in.panel_vertices = r.panel_vertices;
   in.body_potentials = r.body_potentials;
   in.ref_W = r.ref_W;
@@ -963,10 +959,6 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
   for (auto& v : mesh_W.vertices) v = pose * v;
   const V3 G_W = pose * hull.cg_H;
   const bool finite_depth = o.depth_m > 0.0 && std::isfinite(o.depth_m);
-  if (finite_depth && o.mean_drift)
-    throw Error(where +
-                ": panel method: mean drift: not implemented in finite depth (the far-field and "
-                "near-field drift of hydro/mean_drift.h are deep-water); solve without it");
   PanelMethodOptions oo = o;
   oo.density_kg_m3 = hull.water_density_kg_m3;
   oo.keep_potentials = o.mean_drift;
@@ -989,10 +981,6 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
                           "formulation; solved without it");
   db.source = where;
   if (finite_depth) db.depth_m = o.depth_m;
-  if (finite_depth && !o.mean_drift)
-    db.warnings.push_back(where +
-                          ": panel method: mean drift not computed (finite depth: hydro/"
-                          "mean_drift.h is deep-water only)");
   db.density_kg_m3 = hull.water_density_kg_m3;
   db.gravity_m_s2 = o.gravity_m_s2;
   db.omegas_rad_s = o.omegas_rad_s;

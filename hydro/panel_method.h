@@ -66,11 +66,11 @@
 // Kochin function takes E = cosh k₀(ζ+h)/cosh k₀h e^{i k₀(…)} and the radiated power the
 // finite-depth far field (B_jj = (ρω/2π) c² I_Z ∫|H_j|² dθ, panel_method.cpp); A(∞) has the
 // images of φ = 0 on z = 0 and of the seabed (G∞, the same file); A(0) is not computed (in finite
-// depth the heave added mass grows without bound as ω → 0); the mean drift is deep-water only
-// (panel_method(hull, …) refuses `mean_drift` in finite depth). Symmetry and the lid work as in
-// deep water (G is still even under the reflections, and symmetric in z and ζ).
+// depth the heave added mass grows without bound as ω → 0); the mean drift in finite depth with
+// the finite-depth Kochin function and momentum flux (hydro/mean_drift.h). Symmetry and the lid
+// work as in deep water (G is still even under the reflections, and symmetric in z and ζ).
 //
-// Limits: zero speed; mean drift in deep water only (hydro/mean_drift.h); the lid needs the
+// Limits: zero speed; a flat seabed; the lid needs the
 // potential formulation and star-shaped waterplanes. docs/physics.md, "Panel method".
 #include <Eigen/Core>
 #include <array>
@@ -123,8 +123,7 @@ struct PanelMethodOptions {
   /// hydro/mean_drift.h); costs Nb × (6 + headings) complex numbers per frequency.
   bool keep_potentials = false;
   /// panel_method(hull, …): also the mean drift (hydro/mean_drift.h), free and fixed, into
-  /// the database (keeps the potentials while it runs); deep water only (an Error in finite
-  /// depth: hydro/mean_drift.h is deep-water)
+  /// the database (keeps the potentials while it runs); deep water or finite depth
   bool mean_drift = true;
   /// Water depth h [m]: ≤ 0 or ∞ deep water; finite: the seabed z = −h in the Green function
   /// (hydro/green_function_depth.h) and the incident wave; the wetted mesh must lie above it.

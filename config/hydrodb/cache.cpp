@@ -349,9 +349,10 @@ hydro::Database cached_database(const buoyancy::Hull& hull, const hydro::StripTh
 std::string panel_method_cache_key(const buoyancy::Hull& hull, const hydro::PanelMethodOptions& o) {
   Fnv f;
   f.s(kFormat);
-  f.s("panel-method-5");  // 2: the irregular-frequency lid; 3: the mirrored lid of symmetric
+  f.s("panel-method-6");  // 2: the irregular-frequency lid; 3: the mirrored lid of symmetric
                           // hulls; 4: mean drift; 5: the drift's Kochin quadrature and the free
-                          // body's near field (valid25)
+                          // body's near field (valid25); 6: Pinkster's term V in the free near
+                          // field and the mean drift in finite depth (drift25)
   f.i(static_cast<std::int64_t>(hull.mesh_H.vertices.size()));
   for (const auto& v : hull.mesh_H.vertices)
     for (int k = 0; k < 3; ++k) f.d(v[k]);

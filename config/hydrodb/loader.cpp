@@ -156,10 +156,8 @@ hydro::PanelMethodOptions panel_method_options(const buoyancy::Hull& hull, doubl
   o.max_panel_m = s.max_panel_m;
   o.lid = s.lid;
   o.lid_panel_m = s.lid_panel_m;
-  // finite depth: the seabed in the Green function; the mean drift is deep-water only
-  // (hydro/mean_drift.h), so not computed (the database says so in a warning)
+  // finite depth: the seabed in the Green function, the incident wave and the mean drift
   o.depth_m = s.depth_m > 0.0 ? s.depth_m : 0.0;
-  if (o.depth_m > 0.0) o.mean_drift = false;
   o.symmetry = s.symmetry == "none"             ? hydro::PanelSymmetry::kNone
                : s.symmetry == "port_starboard" ? hydro::PanelSymmetry::kPortStarboard
                : s.symmetry == "fore_aft"       ? hydro::PanelSymmetry::kForeAft

@@ -1,8 +1,8 @@
 // ctest-labels: unit
 // The hull key "hydrodynamics": {"panel_method": {"depth_m": h}} (docs/hulls.md): parsed and
 // validated with one line naming the file and the field, passed to the solver's options by the
-// loader (the deep-water mean drift left out), part of the cache key, and the database's depth
-// written as WAMIT's HBOT in <stem>.pot by config::write_wamit (docs/formats.md).
+// loader (with the mean drift, finite-depth since drift25), part of the cache key, and the
+// database's depth written as WAMIT's HBOT in <stem>.pot by config::write_wamit (docs/formats.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,7 +42,7 @@ TEST(PanelMethodDepthKey, ParsedIntoTheSettingsAndTheSolverOptions) {
   EXPECT_EQ(h.hydrodynamics.panel_method.depth_m, 3.5);
   const hydro::PanelMethodOptions o = config::panel_method_options(h, 9.81);
   EXPECT_EQ(o.depth_m, 3.5);
-  EXPECT_FALSE(o.mean_drift);  // deep-water only (hydro/mean_drift.h)
+  EXPECT_TRUE(o.mean_drift);  // in finite depth too since drift25 (hydro/mean_drift.h)
   // the cache tells the depths apart (and deep water keeps the key it had)
   EXPECT_NE(config::panel_method_cache_key(h, o), config::panel_method_cache_key(deep, od));
   hydro::PanelMethodOptions o0 = o;
@@ -63,7 +63,7 @@ TEST(PanelMethodDepthKey, ANonNumberIsOneLineNamingFileAndField) {
   }
 }
 
-TEST(PanelMethodDepthKey, TheHullBelowTheSeabedAndTheDriftAreRefused) {
+TEST(PanelMethodDepthKey, TheHullBelowTheSeabedIsRefused) {
   // the bowl is 1 m deep: a 0.8 m seabed cuts it
   const buoyancy::Hull h = config::read_hull(hull_json(R"({"depth_m": 0.8})"), "bowl.json", ".");
   hydro::PanelMethodOptions o = config::panel_method_options(h, 9.81);
@@ -78,16 +78,6 @@ TEST(PanelMethodDepthKey, TheHullBelowTheSeabedAndTheDriftAreRefused) {
     EXPECT_NE(m.find("below the seabed"), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
-  o.depth_m = 3.0;
-  o.mean_drift = true;
-  try {
-    hydro::panel_method(h, o);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("mean drift"), std::string::npos) << m;
-    EXPECT_NE(m.find("finite depth"), std::string::npos) << m;
-  }
 }
 
 TEST(PanelMethodDepthKey, TheDepthIsWrittenAsWamitHbot) {
@@ -98,6 +88,9 @@ TEST(PanelMethodDepthKey, TheDepthIsWrittenAsWamitHbot) {
   const hydro::Database db = hydro::panel_method(h, o);
   EXPECT_EQ(db.depth_m, 3.0);
   EXPECT_FALSE(db.speeds[0].has_added_mass_zero);
+  // the finite-depth mean drift is in the database (drift25), far and near field, free and fixed
+  EXPECT_EQ(db.speeds[0].drift_far_field.size(), 1u);
+  EXPECT_EQ(db.speeds[0].drift_near_field_fixed.size(), 1u);
   const auto dir = seaway::testing::scratch_dir("panel_depth_pot");
   for (double ulen : {1.0, 2.0}) {
     config::write_wamit(db, dir / "bowl", ulen);

@@ -18,7 +18,9 @@
 
 #include "buoyancy/hull_generators.h"
 #include "buoyancy/mesh.h"
+#include "hydro/mean_drift.h"
 #include "hydro/panel_method.h"
+#include "tests/support/cylinder_drift.h"
 #include "tests/support/mirrored_mesh.h"
 
 namespace {
@@ -34,7 +36,10 @@ buoyancy::TriMesh quarter_mirrored(const buoyancy::TriMesh& m) {
 
 // a vertical cylinder of radius a standing on the seabed z = −h, its side only (levels up to
 // the seabed, two more above the waterline), the bottom cap dropped
-buoyancy::TriMesh standing_cylinder(double a, double h, int segments, int levels) {
+// (grading > 1: the levels z_j = −h (j/levels)^grading, finer towards the waterline, where the
+// drift's integrands are largest)
+buoyancy::TriMesh standing_cylinder(double a, double h, int segments, int levels,
+                                    double grading = 1.0) {
   buoyancy::CylinderParams p;
   p.radius_m = a;
   p.height_m = h + 2.0 * h / levels;
@@ -43,6 +48,8 @@ buoyancy::TriMesh standing_cylinder(double a, double h, int segments, int levels
   p.rings = 2;
   buoyancy::TriMesh m = buoyancy::make_cylinder(p);
   buoyancy::transform_mesh(m, 1.0, Eigen::Vector3d(0, 0, -h));
+  for (auto& v : m.vertices)
+    if (v.z() < 0.0 && v.z() > -h) v.z() = -h * std::pow(-v.z() / h, grading);
   buoyancy::TriMesh side;
   side.vertices = m.vertices;
   for (const auto& t : m.triangles) {
@@ -86,6 +93,88 @@ TEST(PanelMethodFiniteDepthCylinder, StandingSurgeExcitationMatchesMacCamyFuchs)
     EXPECT_NEAR(X, ref, 0.02 * ref) << "ka " << kas[i];
     EXPECT_NEAR(Xh, ref, 0.02 * ref) << "ka " << kas[i];
   }
+}
+
+// The mean drift in finite depth (hydro/mean_drift.h, docs/physics.md "Mean drift in finite
+// depth") on the standing cylinder, fixed, against the analytic drift of the MacCamy–Fuchs
+// finite-depth series (tests/support/cylinder_drift.h), whose near-field (pressure) and
+// far-field (momentum flux × γ) evaluations are checked against each other first; kh = 1 and 0.5
+// at ka = 1, head-on waves β = 0 and β = 60°.
+TEST(PanelMethodFiniteDepthCylinder, StandingCylinderMeanDriftMatchesMacCamyFuchs) {
+  const double a = 1.0;
+  // the two analytic evaluations agree (the γ of the far field is the depth integral of the
+  // momentum flux): measured to 1e-13; and deep enough they are the deep-water drift
+  for (double kh : {0.3, 0.5, 1.0, 2.0}) {
+    const double n = seaway::testing::standing_cylinder_drift_near(1.0, a, kh);
+    const double f = seaway::testing::standing_cylinder_drift_far(1.0, a, kh);
+    EXPECT_NEAR(n, f, 1e-9 * f) << "kh " << kh;
+  }
+  EXPECT_NEAR(seaway::testing::standing_cylinder_drift_near(1.0, a, 20.0),
+              seaway::testing::cylinder_drift_analytic(1.0, a), 1e-9 * 1e4);
+  for (double h : {1.0, 0.5}) {
+    PanelMethodOptions o;
+    o.depth_m = h;
+    o.zero_frequency = o.infinite_frequency = false;
+    o.keep_potentials = true;
+    o.headings_rad = {0.0, std::numbers::pi / 3};
+    const double k = 1.0 / a;
+    o.omegas_rad_s = {std::sqrt(kG * k * std::tanh(k * h))};
+    const PanelResult r =
+        solve_panel_method(standing_cylinder(a, h, 32, 8, 2.0), Eigen::Vector3d::Zero(), o, "cyl");
+    const MeanDrift md = mean_drift(drift_input(r, o), MeanDriftOptions{}, "cyl");
+    const double ref = seaway::testing::standing_cylinder_drift_near(1.0, a, h);
+    for (std::size_t hh = 0; hh < o.headings_rad.size(); ++hh) {
+      const double b = o.headings_rad[hh];
+      const Vector6d& F = md.fixed.far_field[hh][0];
+      const Vector6d& N = md.fixed.near_field[hh][0];
+      const double Ff = F[0] * std::cos(b) + F[1] * std::sin(b);
+      const double Fn = N[0] * std::cos(b) + N[1] * std::sin(b);
+      std::printf(
+          "standing cylinder ka 1, kh %.2f, beta %.0f deg (%zu panels, %.1f s): analytic %.2f, far "
+          "%.2f (%+.2f%%), near %.2f (%+.2f%%), optical residual %.2e, deep-water analytic %.2f\n",
+          k * h, b * 180 / std::numbers::pi, r.panels, r.assembly_s + r.solve_s + r.post_s, ref, Ff,
+          100 * (Ff / ref - 1), Fn, 100 * (Fn / ref - 1), md.fixed.energy_residual[hh][0],
+          seaway::testing::cylinder_drift_analytic(1.0, a));
+      EXPECT_NEAR(Ff, ref, 0.02 * ref) << "kh " << k * h;
+      EXPECT_NEAR(Fn, ref, 0.02 * ref) << "kh " << k * h;
+      EXPECT_LT(md.fixed.energy_residual[hh][0], 0.01);
+      // the drift is along β (axisymmetric body)
+      EXPECT_LT(std::abs(F[0] * std::sin(b) - F[1] * std::cos(b)), 0.01 * ref);
+      EXPECT_LT(std::abs(F[5]), 0.01 * ref * a);
+    }
+  }
+}
+
+// The deep limit: the standing cylinder in h = 10a (k₀h = 10 at ka 1: γ − 1 = 8e-8, the seabed
+// invisible to the wave) against the deep-water MacCamy–Fuchs/Havelock drift, which the
+// deep-water panel method meets within 1.5 % on its truncated cylinder (mean_drift_slow_test.cpp).
+TEST(PanelMethodFiniteDepthCylinder, TenRadiiDeepIsTheDeepWaterDrift) {
+  const double a = 1.0, h = 10.0, k = 1.0;
+  PanelMethodOptions o;
+  o.depth_m = h;
+  o.zero_frequency = o.infinite_frequency = false;
+  o.keep_potentials = true;
+  o.headings_rad = {0.0};
+  o.omegas_rad_s = {std::sqrt(kG * k * std::tanh(k * h))};
+  // the deep-water test's levels down to 4 m (12, graded quadratically: z_j = −4 (j/12)²), then
+  // three of 2 m to the seabed, where e^{2kz} < 3e-4 is left of the drift's integrands
+  buoyancy::TriMesh m = standing_cylinder(a, h, 24, 15);
+  for (auto& v : m.vertices)
+    if (v.z() < 0.0 && v.z() > -h) {
+      const double j = -v.z() / h * 15.0;
+      v.z() = j <= 12.0 ? -4.0 * (j / 12.0) * (j / 12.0) : -4.0 - 2.0 * (j - 12.0);
+    }
+  const PanelResult r = solve_panel_method(m, Eigen::Vector3d::Zero(), o, "cyl");
+  const MeanDrift md = mean_drift(drift_input(r, o), MeanDriftOptions{}, "cyl");
+  const double deep = seaway::testing::cylinder_drift_analytic(1.0, a);
+  const double Ff = md.fixed.far_field[0][0][0], Fn = md.fixed.near_field[0][0][0];
+  std::printf(
+      "standing cylinder ka 1, h = 10a (%zu panels, %.1f s): deep-water analytic %.2f, far %.2f "
+      "(%+.2f%%), near %.2f (%+.2f%%), optical residual %.2e\n",
+      r.panels, r.assembly_s + r.solve_s + r.post_s, deep, Ff, 100 * (Ff / deep - 1), Fn,
+      100 * (Fn / deep - 1), md.fixed.energy_residual[0][0]);
+  EXPECT_NEAR(Ff, deep, 0.015 * deep);
+  EXPECT_NEAR(Fn, deep, 0.015 * deep);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 // - a floating hemisphere in water ten radii deep against the same hemisphere in deep water,
 //   and at h = 2a the Haskind and far-field energy checks;
 // - port/starboard and fore/aft symmetry reduce the finite-depth system to the same answer;
-// - a wetted mesh below the seabed and the (deep-water) mean drift are refused, with one line.
+// - a wetted mesh below the seabed is refused, with one line.
 #include <gtest/gtest.h>
 
 #include <cmath>
