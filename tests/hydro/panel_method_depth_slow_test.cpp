@@ -18,6 +18,7 @@
 
 #include "buoyancy/hull_generators.h"
 #include "buoyancy/mesh.h"
+#include "config/hull_json.h"
 #include "hydro/mean_drift.h"
 #include "hydro/panel_method.h"
 #include "tests/support/cylinder_drift.h"
@@ -175,6 +176,38 @@ TEST(PanelMethodFiniteDepthCylinder, TenRadiiDeepIsTheDeepWaterDrift) {
       100 * (Fn / deep - 1), md.fixed.energy_residual[0][0]);
   EXPECT_NEAR(Ff, deep, 0.015 * deep);
   EXPECT_NEAR(Fn, deep, 0.015 * deep);
+}
+
+// The free floating hemisphere in finite depth (bundled hemisphere_panel, R 5 m, h = 2R = 10 m,
+// head seas, through panel_method(hull, …) as a hull's database is made): far field against near
+// field, fixed and free, surge. As in deep water (mean_drift_slow_test.cpp) the free body's two
+// evaluations are the fixed body's discretisations with the radiation added: asserted |near −
+// far| ≤ the fixed body's |near − far| + 1 % of the larger drift; the fixed body within 3 %.
+TEST(PanelMethodFiniteDepthCylinder, FreeHemisphereDriftFarAgainstNearField) {
+  const buoyancy::Hull hull = config::load_hull("hemisphere_panel");
+  PanelMethodOptions o;
+  // (measured also at 0.7 and 1.3 rad/s: fixed −0.04 / +0.63 %, free −0.74 / −0.56 %; each ω
+  // costs about 4 s here, most pairs in the integral region R < h/2 of the Green function)
+  o.omegas_rad_s = {1.0, 1.5};
+  o.headings_rad = {std::numbers::pi};
+  o.zero_frequency = o.infinite_frequency = false;
+  o.depth_m = 10.0;
+  const Database db = panel_method(hull, o);
+  const SpeedData& sd = db.speeds[0];
+  ASSERT_EQ(sd.drift_far_field.size(), 1u);
+  for (std::size_t i = 0; i < o.omegas_rad_s.size(); ++i) {
+    const double ff = -sd.drift_far_field[0][i][0], nf = -sd.drift_near_field[0][i][0];
+    const double fx = -sd.drift_far_field_fixed[0][i][0], nx = -sd.drift_near_field_fixed[0][i][0];
+    std::printf(
+        "hemisphere h = 2R, w %.2f: fixed far %.1f near %.1f (%+.2f%%)  free far %.1f near %.1f "
+        "(%+.2f%%)  free heave near %.1f\n",
+        o.omegas_rad_s[i], fx, nx, 100 * (nx / fx - 1), ff, nf, 100 * (nf / ff - 1),
+        sd.drift_near_field[0][i][2]);
+    EXPECT_GT(fx, 0.0);
+    EXPECT_NEAR(nx, fx, 0.03 * fx);
+    EXPECT_NEAR(nf, ff, std::abs(nx - fx) + 0.01 * std::max(std::abs(fx), std::abs(ff)))
+        << "free body, w " << o.omegas_rad_s[i];
+  }
 }
 
 }  // namespace
