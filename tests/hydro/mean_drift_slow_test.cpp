@@ -254,9 +254,11 @@ TEST(MeanDrift, FreeHemisphereVerticalDriftWithTermV) {
     // from the pitch × yaw product, measured ≤ 1.4e-3 of |V₃| R)
     EXPECT_LT(std::abs(V[3]), 3e-3 * std::max(1.0, std::abs(V[2]) * R));
     EXPECT_LT(std::abs(N[3]), 0.01 * std::max(std::abs(N[4]), 1.0));
-    // the horizontal components do not see term V
+    // the horizontal components do not see term V, nor (the body at equilibrium, r_B under G)
+    // the yaw moment beyond the equilibrium's round-off (measured ≤ 4e-19 of the heave)
     EXPECT_EQ(N[0], N0[0]);
     EXPECT_EQ(N[1], N0[1]);
+    EXPECT_LT(std::abs(V[5]), 1e-6 * std::max(1.0, std::abs(V[2]) * R));
   }
 }
 
