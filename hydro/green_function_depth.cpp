@@ -96,11 +96,18 @@ BesselK bessel_k01(double x) {
 }  // namespace
 
 FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m) {
-  SEAWAY_CHECK(K > 0.0 && depth_m > 0.0 && std::isfinite(depth_m),
-               "FiniteDepthGreen: needs K > 0 and a finite depth > 0");
+  SEAWAY_CHECK(K >= 0.0 && depth_m > 0.0 && std::isfinite(depth_m),
+               "FiniteDepthGreen: needs K >= 0 and a finite depth > 0");
   inf_ = std::isinf(K);
+  static_ = K == 0.0;
   const double h = h_;
-  if (inf_) {
+  if (static_) {
+    // K = 0: the channel between the rigid lid and the seabed, modes cos(nπ(z+h)/h)
+    for (int n = 1; n <= kTerms; ++n) {
+      kn_.push_back(n * kPi / h);
+      cn_.push_back(1.0 / h);
+    }
+  } else if (inf_) {
     k0_ = std::numeric_limits<double>::infinity();
     for (int n = 1; n <= kTerms; ++n) {
       kn_.push_back((n - 0.5) * kPi / h);
@@ -122,10 +129,10 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
   }
   // quadrature of the integral form: geometric panels from min(k₀, 1/h)/2 up to width 3/h,
   // then width 3/h up to L
-  L_ =
-      (inf_ || k0_ * h > kDeepPole) ? kTailH / h : std::max(kTailH, std::max(k0_, K) * h + 6.0) / h;
+  L_ = (inf_ || static_ || k0_ * h > kDeepPole) ? kTailH / h
+                                                : std::max(kTailH, std::max(k0_, K) * h + 6.0) / h;
   std::vector<double> edges{0.0};
-  double w = 0.5 * (inf_ ? 1.0 / h : std::min(k0_, 1.0 / h));
+  double w = 0.5 * (inf_ || static_ ? 1.0 / h : std::min(k0_, 1.0 / h));
   while (edges.back() < L_) {
     edges.push_back(std::min(L_, edges.back() + w));
     w = std::min(2.0 * w, kPanelH / h);
@@ -141,7 +148,12 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
       qk_.push_back(k);
       qw_.push_back(0.5 * (b - a) * q.w[i]);
       qb_.push_back(bb);
-      if (inf_) {
+      if (static_) {
+        // K = 0: (k+K)/Δ → 1/(1 − e^{−2kh}) (≈ 1/2kh at k → 0: subtracted in integral()),
+        // (k+K)/(k−K) → 1
+        qc1_.push_back(-1.0 / std::expm1(-2.0 * k * h));
+        qc2_.push_back(1.0);
+      } else if (inf_) {
         // (k+K)/Δ → −1/(1 + e^{−2kh}), (k+K)/(k−K) → −1
         qc1_.push_back(-1.0 / (1.0 + bb));
         qc2_.push_back(-1.0);
@@ -155,6 +167,7 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
 
 double FiniteDepthGreen::vertical(double z) const {
   if (inf_) return 0.0;
+  if (static_) return 1.0;
   // cosh k₀(z+h)/cosh k₀h = (e^{k₀z} + e^{−k₀(z+2h)}) / (1 + e^{−2k₀h})
   return (std::exp(k0_ * z) + std::exp(-k0_ * (z + 2.0 * h_))) / (1.0 + std::exp(-2.0 * k0_ * h_));
 }
@@ -173,7 +186,11 @@ DepthWaveGreen FiniteDepthGreen::series(double R, double z, double zeta) const {
   const double h = h_;
   double g = 0.0, gR = 0.0, gz = 0.0, gs = 0.0;  // real parts
   double gi = 0.0, giR = 0.0, giz = 0.0, gis = 0.0;
-  if (!inf_) {
+  if (static_) {
+    // the uniform mode: −(2/h) ln(R/h) (its constant fixed by this choice; file comment)
+    g = -2.0 / h * std::log(R / h);
+    gR = -2.0 / (h * R);
+  } else if (!inf_) {
     // −2π C₀ [Y₀(k₀R) + i J₀(k₀R)], C₀ = c0 Z(z) Z(ζ), ∂_z C₀ = C₀ k₀ tanh k₀(z+h)
     const double C0 = c0_ * vertical(z) * vertical(zeta);
     const double x = k0_ * R;
@@ -223,7 +240,8 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
   // residues of the bracket g(k) at k₀ (2C₀) and K (−2K e^{Kv}); of ∂_z g: × k₀ tanh k₀(z+h),
   // × K; J₀ and −k J₁ at the poles
   double r0 = 0.0, rK = 0.0, Tz = 0.0, Ts = 0.0, J00 = 0.0, J10 = 0.0, J0K = 0.0, J1K = 0.0;
-  if (!inf_) {
+  const bool poles = !inf_ && !static_;
+  if (poles) {
     r0 = 2.0 * c0_ * vertical(z) * vertical(zeta);
     rK = -2.0 * K_ * std::exp(K_ * v);
     Tz = std::tanh(k0_ * (z + h));
@@ -236,7 +254,8 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
   // the bracket falls as e^{−k(2h − |z − ζ|)}: the panels up to e^{−36} of it (beyond k₀ + 6/h
   // when the poles matter), L the end of the last one
   double kcut = 36.0 / (2.0 * h - std::abs(z - zeta));
-  if (!inf_ && k0_ * h <= kDeepPole) kcut = std::max(kcut, std::max(k0_, K_) + 6.0 / h);
+  if (poles && k0_ * h <= kDeepPole) kcut = std::max(kcut, std::max(k0_, K_) + 6.0 / h);
+  if (static_) kcut = std::max(kcut, 36.0 / h);  // the subtracted (2/kh) e^{−kh}
   std::size_t np = 1;
   while (np + 1 < edges_.size() && edges_[np] < kcut) ++np;
   const double L = edges_[np];
@@ -254,7 +273,13 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
     const double x = k * R;
     const double j0 = ::j0(x), j1 = -k * ::j1(x);
     double f = gk * j0, fR = gk * j1, fz = gkz * j0, fs = gks * j0;
-    if (!inf_) {
+    if (static_) {
+      // the bracket's 2/(kh) at k → 0 taken out as (2/kh) e^{−kh} (no z, ζ dependence)
+      const double sub = 2.0 / (k * h) * std::exp(-k * h);
+      f -= sub * j0;
+      fR -= sub * j1;
+    }
+    if (poles) {
       const double a0 = 1.0 / (k - k0_), aK = 1.0 / (k - K_);
       f -= r0 * J00 * a0 + rK * J0K * aK;
       fR -= r0 * J10 * a0 + rK * J1K * aK;
@@ -269,7 +294,14 @@ DepthWaveGreen FiniteDepthGreen::integral(double R, double z, double zeta) const
   }
   double gi = 0.0, giR = 0.0, giz = 0.0, gis = 0.0;
   double g = s, gR = sR, gz = sz, gs = ss;
-  if (!inf_) {
+  if (static_) {
+    // the regularised ∫₀^∞ (2/kh) e^{−kh} J₀(kR) dk with the series' constant: −(2/h) ln((h +
+    // √(h² + R²))/h) (file comment)
+    const double q = std::sqrt(h * h + R * R);
+    g += -2.0 / h * std::log((h + q) / h);
+    gR += -2.0 / h * R / (q * (h + q));
+  }
+  if (poles) {
     // PV∫₀^L dk/(k − a) = ln(|L − a| / a)
     const double l0 = std::log(std::abs(L - k0_) / k0_), lK = std::log(std::abs(L - K_) / K_);
     g += r0 * J00 * l0 + rK * J0K * lK;

@@ -40,8 +40,19 @@
 // - K = ∞ (A(∞): φ = 0 on z = 0, ∂φ/∂z = 0 on z = −h), the limit of both forms:
 //     G∞ = 1/r − 1/r₁ + 1/r₂ + PV∫₀^∞ [e^{k(z+ζ)} − E(k) / (1 + e^{−2kh})] J₀(kR) dk  (R < h/2),
 //     G∞ = (4/h) Σₙ cos μₙ(z+h) cos μₙ(ζ+h) K₀(μₙR),  μₙ = (n − ½)π/h  (R ≥ h/2).
+// - K = 0 (A(0): ∂φ/∂z = 0 on z = 0 and on z = −h, the channel's static function): the series
+//   G₀ = −(2/h) ln(R/h) + (4/h) Σₙ cos(nπ(z+h)/h) cos(nπ(ζ+h)/h) K₀(nπR/h) (R ≥ h/2; the
+//   uniform mode's constant is a choice: G₀ is defined up to one), and for R < h/2
+//   G₀ = 1/r + 1/r₁ + 1/r₂ + ∫₀^∞ [E/(1 − e^{−2kh}) − e^{k(z+ζ)} − (2/kh) e^{−kh}] J₀(kR) dk
+//        − (2/h) ln((h + √(h² + R²))/h),
+//   the last term the regularised integral of what was subtracted, ∫₀^∞ (e^{−ak} J₀(bk) −
+//   e^{−ck})/k dk = ln(2c/(a + √(a² + b²))), its constant matched to the series' as R → ∞
+//   (where the bracket's integral vanishes). A source's flux has nowhere to go but out
+//   horizontally: G₀ grows like −(2/h) ln R, and only potentials of bodies whose normal
+//   velocity has no net flux are independent of the constant (hydro/panel_method.h, A(0)).
 // What this class returns is G minus its Rankine parts, the wave part, smooth at r → 0:
-//   finite K:  Gw = G − 1/r − 1/r₁ − 1/r₂;   K = ∞:  Gw = G∞ − 1/r + 1/r₁ − 1/r₂ (real)
+//   finite K and K = 0:  Gw = G − 1/r − 1/r₁ − 1/r₂ (real at K = 0);   K = ∞:  Gw = G∞ − 1/r +
+//   1/r₁ − 1/r₂ (real)
 // (the panel method integrates 1/r, 1/r₁ and 1/r₂ over its panels analytically).
 // Accuracy: ≤ 1e-6 relative to |Gw| (and the gradient to |∇Gw|) against a direct quadrature of
 // the defining integral written independently in tests/hydro/green_function_depth_test.cpp, over
@@ -61,7 +72,8 @@ struct DepthWaveGreen {
 /// construction (a few µs), then any number of evaluations (thread-safe, const).
 class FiniteDepthGreen {
  public:
-  /// K = ω²/g > 0 [1/m] or +∞ (the infinite-frequency limit), depth h > 0 [m].
+  /// K = ω²/g > 0 [1/m], +∞ (the infinite-frequency limit) or 0 (the zero-frequency limit,
+  /// rigid lid), depth h > 0 [m].
   FiniteDepthGreen(double K, double depth_m);
   /// Gw at horizontal distance R ≥ 0, field depth z and source depth ζ in [−h, 0] (not
   /// R = 0 with z + ζ = 0). See the file comment for what is subtracted.
@@ -70,6 +82,7 @@ class FiniteDepthGreen {
   double K() const { return K_; }
   double depth_m() const { return h_; }
   bool infinite_frequency() const { return inf_; }
+  bool zero_frequency() const { return static_; }
   /// the evanescent roots kₙ (μₙ when K = ∞) used by the series [1/m]
   const std::vector<double>& evanescent() const { return kn_; }
   /// cosh k₀(z+h)/cosh k₀h, stable for large k₀h (1 when K = ∞ is not meaningful: 0)
@@ -79,7 +92,7 @@ class FiniteDepthGreen {
   DepthWaveGreen series(double R, double z, double zeta) const;
   DepthWaveGreen integral(double R, double z, double zeta) const;
   double K_, h_, k0_ = 0.0;
-  bool inf_ = false;
+  bool inf_ = false, static_ = false;
   double c0_ = 0.0;         // C₀ / (Z(z) Z(ζ)) with Z = vertical()
   std::vector<double> kn_;  // evanescent roots
   std::vector<double> cn_;  // (kₙ² + K²) / (h (kₙ² + K²) − K)

@@ -274,4 +274,73 @@ TEST(FiniteDepthGreenFunction, TendsToTheDeepWaterFunction) {
   EXPECT_LT(worsts[1], worsts[0] / 4.0);
 }
 
+// K = 0 (the zero-frequency limit, rigid lid and seabed) against the method of images, written
+// here independently of the class's series and integral: with t = z + h, s = ζ + h the Neumann
+// walls t = 0 and t = h reflect the source into t′ = ±s + 2mh (m ∈ ℤ), so
+//   G₀ = Σ_m [1/ρ(t − s − 2mh) + 1/ρ(t + s − 2mh)] − Σ_{m≠0} 1/(h|m|) + const,  ρ(u) = √(R² + u²),
+// the subtracted 1/(h|m|) making the sum converge (the ±m pairs' remainders fall as 1/m³;
+// M = 20000 terms leave ≈ 1e-9 of 1/h). G₀ is defined up to that constant (the class fixes it by
+// −(2/h) ln(R/h) in the uniform mode), so what is compared are differences G₀(x) − G₀(x_ref)
+// across the switch between the class's two forms (R = h/2), and the gradient (∂R, ∂z, ∂ζ).
+TEST(FiniteDepthGreenFunction, ZeroFrequencyLimitMatchesTheMethodOfImages) {
+  const double h = 2.0;
+  const FiniteDepthGreen g0(0.0, h);
+  ASSERT_TRUE(g0.zero_frequency());
+  struct Full {
+    double G, GR, Gz, Gs;
+  };
+  // the class's G₀ with its Rankine parts put back
+  auto cls = [&](double R, double z, double zeta) {
+    const DepthWaveGreen w = g0.wave(R, z, zeta);
+    const double d = z - zeta, v = z + zeta, v2 = z + zeta + 2.0 * h;
+    const double r = std::hypot(R, d), r1 = std::hypot(R, v), r2 = std::hypot(R, v2);
+    Full f{w.G.real() + 1 / r + 1 / r1 + 1 / r2,
+           w.dG_dR.real() - R / (r * r * r) - R / (r1 * r1 * r1) - R / (r2 * r2 * r2),
+           w.dG_dz.real() - d / (r * r * r) - v / (r1 * r1 * r1) - v2 / (r2 * r2 * r2),
+           w.dG_dzeta.real() + d / (r * r * r) - v / (r1 * r1 * r1) - v2 / (r2 * r2 * r2)};
+    EXPECT_EQ(w.G.imag(), 0.0);
+    return f;
+  };
+  auto images = [&](double R, double z, double zeta) {
+    const double t = z + h, sz = zeta + h;
+    Full f{0, 0, 0, 0};
+    const int M = 20000;
+    for (int m = -M; m <= M; ++m) {
+      for (int sign : {+1, -1}) {
+        const double u = t - (sign * sz + 2.0 * m * h);  // t − t′
+        const double rho = std::hypot(R, u), r3 = rho * rho * rho;
+        f.G += 1.0 / rho;
+        f.GR -= R / r3;
+        f.Gz -= u / r3;
+        f.Gs += sign * u / r3;  // ∂t′/∂s = sign
+      }
+      if (m != 0) f.G -= 1.0 / (h * std::abs(m));
+    }
+    return f;
+  };
+  const Full c_ref = cls(1.3 * h, -0.3 * h, -0.6 * h), i_ref = images(1.3 * h, -0.3 * h, -0.6 * h);
+  double worst = 0.0, worst_grad = 0.0;
+  for (double R : {0.0, 0.05 * h, 0.3 * h, 0.49 * h, 0.51 * h, 1.0 * h, 3.0 * h})
+    for (auto [z, zeta] : std::vector<std::array<double, 2>>{
+             {-0.1 * h, -0.2 * h}, {-0.5 * h, -0.9 * h}, {-0.95 * h, -0.05 * h}, {-0.7, -0.7}}) {
+      if (R == 0.0 && z == zeta) continue;
+      const Full c = cls(R, z, zeta), im = images(R, z, zeta);
+      const double scale = 1.0 / h;  // the size of G₀'s smooth part
+      const double dG = std::abs((c.G - c_ref.G) - (im.G - i_ref.G)) / scale;
+      const double gs = 1.0 / (h * h);
+      const double dg =
+          std::max({std::abs(c.GR - im.GR), std::abs(c.Gz - im.Gz), std::abs(c.Gs - im.Gs)}) / gs;
+      worst = std::max(worst, dG);
+      worst_grad = std::max(worst_grad, dg);
+      EXPECT_LT(dG, 1e-6) << "R " << R << " z " << z << " zeta " << zeta;
+      EXPECT_LT(dg, 1e-6) << "R " << R << " z " << z << " zeta " << zeta;
+    }
+  std::printf("K = 0 against the images: worst |dG| %.2e / (1/h), gradient %.2e / (1/h^2)\n", worst,
+              worst_grad);
+  // and the uniform mode: far away G₀ → −(2/h) ln(R/h) (the constant the class chose; the first
+  // evanescent mode, (4/h) K₀(6π), is 3e-9 of 1/h here)
+  const Full far = cls(6.0 * h, -0.4 * h, -0.8 * h);
+  EXPECT_NEAR(far.G, -2.0 / h * std::log(6.0), 1e-8 / h);
+}
+
 }  // namespace
