@@ -129,6 +129,9 @@ Radiation radiation_one_speed(const Database& db, const SpeedData& s, double w) 
   const double f = std::max(w, 0.0) / w0;
   r.added_mass =
       s.has_added_mass_zero ? (1 - f) * s.added_mass_zero + f * s.added_mass[0] : s.added_mass[0];
+  // (entries of A(0) that do not exist, finite depth: A held)
+  for (const auto& p : s.added_mass_zero_undefined)
+    r.added_mass(p[0], p[1]) = s.added_mass[0](p[0], p[1]);
   for (int a = 0; a < 6; ++a)
     for (int c = 0; c < 6; ++c) {
       // B − B∞ ∝ ω^p below the data, p from the first two samples (clamped to [1, 6])
@@ -372,6 +375,15 @@ void transform_to_g(Database& db, const Eigen::Vector3d& d) {
     for (auto& m : s.viscous_damping) m = matrix_to_g(m, d);
     s.added_mass_inf = matrix_to_g(s.added_mass_inf, d);
     s.damping_inf = matrix_to_g(s.damping_inf, d);
+    if (s.has_added_mass_zero && !s.added_mass_zero_undefined.empty()) {
+      // the moved entries would mix in the ones that do not exist
+      s.has_added_mass_zero = false;
+      s.added_mass_zero = Matrix6d::Zero();
+      s.added_mass_zero_undefined.clear();
+      db.warnings.push_back(
+          "A(0) dropped: it has entries that do not exist (finite depth), which a move of the "
+          "reference point would mix into the others");
+    }
     if (s.has_added_mass_zero) s.added_mass_zero = matrix_to_g(s.added_mass_zero, d);
     for (auto* tab : {&s.froude_krylov, &s.scattered})
       for (std::size_t h = 0; h < tab->size(); ++h)

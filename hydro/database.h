@@ -23,6 +23,7 @@
 // - Excitation is split: F_exc = F_FK + F_sc. The time domain adds only F_sc (the nonlinear
 //   Froude–Krylov and hydrostatic panel pressure is already there); the linear model uses both.
 #include <Eigen/Core>
+#include <array>
 #include <complex>
 #include <cstddef>
 #include <limits>
@@ -52,6 +53,13 @@ struct SpeedData {
   Matrix6d damping_inf = Matrix6d::Zero();     ///< B(∞) (≠ 0 at forward speed in strip theory)
   bool has_added_mass_zero = false;
   Matrix6d added_mass_zero = Matrix6d::Zero();  ///< A(0) when the source gives it
+  /// A(0) entries (row, column; 0-based) that do not exist: in finite depth the zero-frequency
+  /// limit of a pair of modes that both move fluid through the waterplane (heave; roll and pitch
+  /// when the waterplane's centroid is off G) grows like ln(1/ω) (hydro/panel_method.h,
+  /// "A(0) in finite depth"). Their added_mass_zero entries are 0 and mean nothing: the
+  /// low-frequency interpolation holds A(ω₀) there, the WAMIT export writes no A(0), a move of
+  /// the reference point drops A(0).
+  std::vector<std::array<int, 2>> added_mass_zero_undefined;
   /// Equivalent linear viscous damping (e.g. Ikeda roll damping) at each ω_e, NOT radiation:
   /// never part of the retardation kernel. Empty when the source has none.
   std::vector<Matrix6d> viscous_damping;

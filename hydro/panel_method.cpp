@@ -620,8 +620,9 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   // 1/r₂ + W∞ (hydro/green_function_depth.h at K = ∞), W∞ smooth, integrated over the panels as
   // the wave part is (9 points for near pairs, else the centroid); XS, XD hold S² + W∞ and their
   // dipoles (rows: the body's representatives, columns: the body panels)
-  auto limit_extra = [&](Eigen::MatrixXd& XS, Eigen::MatrixXd& XD) {
-    const FiniteDepthGreen ginf(std::numeric_limits<double>::infinity(), depth);
+  // (A(0), K = 0: G₀ = 1/r + 1/r₁ + 1/r₂ + W₀, the channel's static function, the same way)
+  auto limit_extra = [&](Eigen::MatrixXd& XS, Eigen::MatrixXd& XD, double Klim) {
+    const FiniteDepthGreen ginf(Klim, depth);
     const WaveKernel wk{0.0, &ginf};
     XS.resize(Nbr, Nb);
     XD.resize(Nbr, Nb);
@@ -648,14 +649,14 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
     const auto S0b = S0.topLeftCorner(Nbr, Nb), S1b = S1.topLeftCorner(Nbr, Nb);
     const auto D0b = D0.topLeftCorner(Nbr, Nb), D1b = D1.topLeftCorner(Nbr, Nb);
     Eigen::MatrixXd XS, XD;
-    if (finite_depth) limit_extra(XS, XD);
+    if (finite_depth) limit_extra(XS, XD, sign < 0 ? std::numeric_limits<double>::infinity() : 0.0);
     for (std::size_t c = 0; c < ng; ++c) {
       const Eigen::MatrixXd q = ng == 1 ? Nn : project(Nn, sym, c, Nbr);
       auto red = [&](const Eigen::MatrixXd& rows) {
         return ng == 1 ? rows : reduce(rows, sym, c, Nbr);
       };
       if (finite_depth) {
-        // the same with the seabed's parts (A(∞) only: A(0) is not finite in finite depth)
+        // the same with the seabed's parts (A(0): only the modes without net flux are finite)
         if (pot) {
           Eigen::MatrixXd M = red(-(D0b + sign * D1b + XD));
           M.diagonal().array() += 2.0 * kPi;
@@ -687,9 +688,17 @@ PanelResult solve_panel_method(const buoyancy::TriMesh& mesh_W, const V3& ref_W,
   };
   t0 = std::chrono::steady_clock::now();
   if (o.infinite_frequency) res.added_mass_inf = limit_added_mass(-1.0);
-  // (finite depth: the zero-frequency heave added mass grows without bound, logarithmically,
-  // as in two dimensions — the rigid lid and seabed leave a source's flux nowhere to go)
-  if (o.zero_frequency && !finite_depth) res.added_mass_zero = limit_added_mass(+1.0);
+  // (finite depth: the zero-frequency added mass of a mode with a net flux through the body,
+  // Q_j = ∫ n_j dS ≠ 0 — heave — grows without bound, logarithmically, as in two dimensions:
+  // the rigid lid and seabed leave the flux nowhere to go but out, and G₀'s −(2/h) ln R makes
+  // φ_j carry a constant ∝ Q_j that is fixed only by G₀'s arbitrary constant; A_kj changes
+  // with it by ∝ Q_k Q_j, so A_kj(0) exists iff Q_k = 0 or Q_j = 0)
+  if (o.zero_frequency) {
+    res.added_mass_zero = limit_added_mass(+1.0);
+    for (int j = 0; j < 6; ++j)
+      res.zero_frequency_flux[j] = (Nn.col(j).array() * area.array()).sum();
+    res.wetted_area_m2 = area.sum();
+  }
   res.solve_s += seconds_since(t0);
 
   const std::size_t nb = headings.size(), nw = o.omegas_rad_s.size();
@@ -992,13 +1001,35 @@ Database panel_method(const buoyancy::Hull& hull, const PanelMethodOptions& o) {
     sd.damping.push_back(m6(r.damping[i]));
   }
   sd.added_mass_inf = m6(r.added_mass_inf);
-  if (o.zero_frequency && finite_depth)
-    db.warnings.push_back(where +
-                          ": panel method: A(0) not computed in finite depth (the heave added "
-                          "mass grows without bound as ω → 0)");
-  if (o.zero_frequency && !finite_depth) {
+  if (o.zero_frequency) {
     sd.has_added_mass_zero = true;
     sd.added_mass_zero = m6(r.added_mass_zero);
+  }
+  if (o.zero_frequency && finite_depth) {
+    // A(0)_kj exists iff mode k or mode j has no net flux through the body (hydro/panel_method.h):
+    // the fluxes in body axes, zero to 1e-8 of the wetted area (× its square root for moments)
+    const Vector6d Q = T * r.zero_frequency_flux;
+    const double wet = r.wetted_area_m2;
+    static const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    std::array<bool, 6> flux{};
+    std::string modes;
+    for (int j = 0; j < 6; ++j) {
+      flux[j] = std::abs(Q[j]) > 1e-8 * wet * (j >= 3 ? std::sqrt(wet) : 1.0);
+      if (flux[j]) modes += (modes.empty() ? "" : ", ") + std::string(names[j]);
+    }
+    for (int k = 0; k < 6; ++k)
+      for (int j = 0; j < 6; ++j)
+        if (flux[k] && flux[j]) {
+          sd.added_mass_zero(k, j) = 0.0;
+          sd.added_mass_zero_undefined.push_back({k, j});
+        }
+    if (!modes.empty())
+      db.warnings.push_back(where +
+                            ": panel method: A(0) in finite depth: the entries whose two modes "
+                            "are both among {" +
+                            modes +
+                            "} do not exist (a net flux through the waterplane: they grow like "
+                            "ln(1/ω)); the others are computed");
   }
   for (std::size_t h = 0; h < r.froude_krylov.size(); ++h) {
     std::vector<Vector6c> fk, sc;

@@ -65,8 +65,13 @@
 // φ_I = (i g/ω) cosh k₀(z+h)/cosh k₀h e^{−i k₀(x cos β + y sin β)}, k₀ tanh k₀h = ω²/g; the
 // Kochin function takes E = cosh k₀(ζ+h)/cosh k₀h e^{i k₀(…)} and the radiated power the
 // finite-depth far field (B_jj = (ρω/2π) c² I_Z ∫|H_j|² dθ, panel_method.cpp); A(∞) has the
-// images of φ = 0 on z = 0 and of the seabed (G∞, the same file); A(0) is not computed (in finite
-// depth the heave added mass grows without bound as ω → 0); the mean drift in finite depth with
+// images of φ = 0 on z = 0 and of the seabed (G∞, the same file); A(0) ("A(0) in finite depth")
+// takes the channel's static function G₀ (rigid lid and seabed, the same file at K = 0), and
+// exists only for the pairs of modes of which one has no net flux Q_j = ∫ n_j dS through the
+// body (surge, sway, yaw; roll and pitch when the waterplane's centroid is under G): a net flux
+// has nowhere to go but out, G₀ grows like −(2/h) ln R, and A_kj(0) with Q_k Q_j ≠ 0 grows like
+// ln(1/ω) (heave) — those entries are listed as undefined in the database
+// (SpeedData::added_mass_zero_undefined), never given a number; the mean drift in finite depth with
 // the finite-depth Kochin function and momentum flux (hydro/mean_drift.h). Symmetry and the lid
 // work as in deep water (G is still even under the reflections, and symmetric in z and ζ).
 //
@@ -140,6 +145,10 @@ struct PanelResult {
   double lid_potential_ratio = 0.0;
   std::vector<Matrix6d> added_mass, damping;  ///< per ω
   Matrix6d added_mass_inf = Matrix6d::Zero(), added_mass_zero = Matrix6d::Zero();
+  /// the net flux Q_j = ∫_S n_j dS of each mode's normal velocity [m², m³] (finite depth: A(0)_kj
+  /// exists iff Q_k = 0 or Q_j = 0; file comment)
+  Vector6d zero_frequency_flux = Vector6d::Zero();
+  double wetted_area_m2 = 0.0;  ///< of the body panels (with zero_frequency) [m²]
   /// [heading][ω]: Froude–Krylov, scattered, and the Haskind total (check)
   std::vector<std::vector<Vector6c>> froude_krylov, scattered, haskind;
   /// per ω: B_jj from the far-field radiated power (check); off-diagonals 0

@@ -382,7 +382,8 @@ std::vector<std::string> strip_theory_validity(const buoyancy::Hull& hull,
   }
   double u_max = 0.0;
   for (double u : o.speeds_m_s) u_max = std::max(u_max, u);
-  for (double fn : o.froude_numbers) u_max = std::max(u_max, fn * std::sqrt(o.gravity_m_s2 * e.x()));
+  for (double fn : o.froude_numbers)
+    u_max = std::max(u_max, fn * std::sqrt(o.gravity_m_s2 * e.x()));
   const double fn_max = e.x() > 0 ? u_max / std::sqrt(o.gravity_m_s2 * e.x()) : 0.0;
   if (fn_max > kStripMaxFroude) {
     std::snprintf(b, sizeof b,

@@ -213,6 +213,11 @@ std::string database_to_json(const hydro::Database& db, const std::string& key) 
     sj["damping_inf"] = mat(s.damping_inf);
     sj["has_added_mass_zero"] = s.has_added_mass_zero;
     sj["added_mass_zero"] = mat(s.added_mass_zero);
+    {
+      nlohmann::json u = nlohmann::json::array();
+      for (const auto& p : s.added_mass_zero_undefined) u.push_back({p[0], p[1]});
+      sj["added_mass_zero_undefined"] = u;
+    }
     sj["viscous_damping"] = mats(s.viscous_damping);
     sj["froude_krylov"] = table(s.froude_krylov);
     sj["scattered"] = table(s.scattered);
@@ -266,6 +271,9 @@ hydro::Database database_from_json(const std::string& text, const std::string& k
       s.damping_inf = get_mat(at(sj, "damping_inf"));
       s.has_added_mass_zero = at(sj, "has_added_mass_zero").get<bool>();
       s.added_mass_zero = get_mat(at(sj, "added_mass_zero"));
+      if (sj.contains("added_mass_zero_undefined"))
+        for (const auto& p : sj.at("added_mass_zero_undefined"))
+          s.added_mass_zero_undefined.push_back({p.at(0).get<int>(), p.at(1).get<int>()});
       s.viscous_damping = get_mats(at(sj, "viscous_damping"));
       s.froude_krylov = get_table(at(sj, "froude_krylov"));
       s.scattered = get_table(at(sj, "scattered"));
@@ -349,10 +357,11 @@ hydro::Database cached_database(const buoyancy::Hull& hull, const hydro::StripTh
 std::string panel_method_cache_key(const buoyancy::Hull& hull, const hydro::PanelMethodOptions& o) {
   Fnv f;
   f.s(kFormat);
-  f.s("panel-method-6");  // 2: the irregular-frequency lid; 3: the mirrored lid of symmetric
+  f.s("panel-method-7");  // 2: the irregular-frequency lid; 3: the mirrored lid of symmetric
                           // hulls; 4: mean drift; 5: the drift's Kochin quadrature and the free
                           // body's near field (valid25); 6: Pinkster's term V in the free near
-                          // field and the mean drift in finite depth (drift25)
+                          // field, the mean drift in finite depth (drift25); 7: A(0) in finite
+                          // depth (drift25; 6 was also written by its intermediate builds)
   f.i(static_cast<std::int64_t>(hull.mesh_H.vertices.size()));
   for (const auto& v : hull.mesh_H.vertices)
     for (int k = 0; k < 3; ++k) f.d(v[k]);

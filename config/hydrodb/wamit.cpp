@@ -517,7 +517,10 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
     };
     // WAMIT's convention: PER = 0 is ω = ∞ (A(∞)), PER = −1 is ω = 0 (A(0))
     special(0.0, s.added_mass_inf);
-    if (s.has_added_mass_zero) special(-1.0, s.added_mass_zero);
+    // (not when entries of A(0) do not exist, finite depth: a .1 reader would take the missing
+    // ones for zeros; the .pot header says so)
+    if (s.has_added_mass_zero && s.added_mass_zero_undefined.empty())
+      special(-1.0, s.added_mass_zero);
     for (std::size_t k = 0; k < db.omegas_rad_s.size(); ++k) {
       const double w = db.omegas_rad_s[k];
       for (int i = 0; i < 6; ++i)
@@ -591,9 +594,23 @@ std::vector<std::filesystem::path> write_wamit(const hydro::Database& db,
   // Written for the record (the .gdf it names is `seaway hydro`'s mesh export, when written):
   // readers that look for the depth there (BEMRosetta's .pot loader) find it.
   {
+    // the modes (1-based, WAMIT's numbering) of A(0)'s entries that do not exist
+    auto undefined_modes = [&] {
+      std::string m;
+      std::array<bool, 6> seen{};
+      for (const auto& p : s.added_mass_zero_undefined) seen[std::size_t(p[0])] = true;
+      for (int i = 0; i < 6; ++i)
+        if (seen[std::size_t(i)]) m += (m.empty() ? "" : ",") + std::to_string(i + 1);
+      return m;
+    };
     std::ostringstream os;
     os << "seaway " << (db.label.empty() ? std::string("database") : db.label)
-       << " (POTEN control file: the run's depth, periods and headings)\n";
+       << " (POTEN control file: the run's depth, periods and headings)"
+       << (s.has_added_mass_zero && !s.added_mass_zero_undefined.empty()
+               ? "; A(0) (PER = -1) not written: in finite depth its entries of modes " +
+                     undefined_modes() + " do not exist (ln(1/w) growth), docs/formats.md"
+               : std::string())
+       << "\n";
     os << fmt(std::isfinite(db.depth_m) ? db.depth_m / L : -1.0) << "  HBOT\n";
     os << "1 1  IRAD, IDIFF\n" << db.excitation_omegas_rad_s.size() << "  NPER\n";
     for (double w : db.excitation_omegas_rad_s) os << fmt(kTwoPi / w) << '\n';

@@ -87,7 +87,29 @@ TEST(PanelMethodDepthKey, TheDepthIsWrittenAsWamitHbot) {
   o.headings_rad = {M_PI};
   const hydro::Database db = hydro::panel_method(h, o);
   EXPECT_EQ(db.depth_m, 3.0);
-  EXPECT_FALSE(db.speeds[0].has_added_mass_zero);
+  // A(0) in finite depth (drift25): computed, its heave entry listed as not existing (the
+  // bowl's waterplane centroid is under G: roll and pitch exist), stated in a warning, and no A(0)
+  // in the .1 (the .pot header says why)
+  EXPECT_TRUE(db.speeds[0].has_added_mass_zero);
+  ASSERT_EQ(db.speeds[0].added_mass_zero_undefined.size(), 1u);
+  EXPECT_EQ(db.speeds[0].added_mass_zero_undefined[0][0], 2);
+  EXPECT_EQ(db.speeds[0].added_mass_zero_undefined[0][1], 2);
+  bool warned = false;
+  for (const auto& w : db.warnings)
+    warned = warned || w.find("A(0) in finite depth") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // below the first frequency A is interpolated to A(0) where it exists and held where not
+  {
+    hydro::InterpolationOptions io;
+    io.frequency_tail = true;
+    const hydro::SpeedData& sd = db.speeds[0];
+    const double w = 0.75, f = w / db.omegas_rad_s[0];
+    const hydro::Radiation rr = hydro::radiation_at(db, w, 0.0, io);
+    EXPECT_NEAR(rr.added_mass(2, 2), sd.added_mass[0](2, 2), 1e-12 * sd.added_mass[0](2, 2));
+    EXPECT_NEAR(rr.added_mass(0, 0),
+                (1 - f) * sd.added_mass_zero(0, 0) + f * sd.added_mass[0](0, 0),
+                1e-12 * sd.added_mass[0](0, 0));
+  }
   // the finite-depth mean drift is in the database (drift25), far and near field, free and fixed
   EXPECT_EQ(db.speeds[0].drift_far_field.size(), 1u);
   EXPECT_EQ(db.speeds[0].drift_near_field_fixed.size(), 1u);
@@ -97,6 +119,13 @@ TEST(PanelMethodDepthKey, TheDepthIsWrittenAsWamitHbot) {
     std::ifstream in(dir / "bowl.pot");
     std::string header;
     std::getline(in, header);
+    EXPECT_NE(header.find("A(0) (PER = -1) not written"), std::string::npos) << header;
+    {
+      std::ifstream one(dir / "bowl.1");
+      double per = 0.0;
+      std::string rest;
+      while (one >> per && std::getline(one, rest)) EXPECT_NE(per, -1.0);
+    }
     double hbot = 0.0;
     in >> hbot;
     EXPECT_NEAR(hbot, 3.0 / ulen, 1e-9) << "ULEN " << ulen;

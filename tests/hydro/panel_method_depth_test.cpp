@@ -165,4 +165,62 @@ TEST(PanelMethodFiniteDepth, RefusesAMeshBelowTheSeabed) {
   }
 }
 
+// A(0) in finite depth (hydro/panel_method.h, "A(0) in finite depth"): the hemisphere a = 1 m
+// in h = 2a, against the ω → 0 limit of its A(ω) computed at small ω with the finite-depth
+// Green function (an independent path: the wave-part function at finite K, its poles and
+// radiation condition, none of the K = 0 function). Surge, roll, pitch and the surge–pitch
+// coupling exist (no net flux: the waterplane's centroid under G); heave's does not, and the
+// database lists its entry as undefined.
+TEST(PanelMethodFiniteDepth, ZeroFrequencyAddedMassIsTheLowFrequencyLimit) {
+  const double a = 1.0, h = 2.0 * a;
+  const buoyancy::TriMesh mesh = hemisphere_W(a, 16, 5);
+  PanelMethodOptions o;
+  o.depth_m = h;
+  o.infinite_frequency = false;
+  o.zero_frequency = true;
+  o.headings_rad = {kPi};
+  const std::vector<double> k0h = {0.2, 0.1, 0.05};
+  for (auto it = k0h.rbegin(); it != k0h.rend(); ++it) {
+    const double k = *it / h;
+    o.omegas_rad_s.push_back(std::sqrt(kG * k * std::tanh(k * h)));
+  }
+  const PanelResult r = solve_panel_method(mesh, Eigen::Vector3d::Zero(), o, "hemisphere");
+  const double m = kRho * 2.0 / 3.0 * kPi * a * a * a;
+  const Matrix6d& A0 = r.added_mass_zero;
+  const std::vector<std::pair<int, int>> pairs = {{0, 0}, {3, 3}, {4, 4}, {0, 4}};
+  std::printf("hemisphere h = 2a: A(0)/m surge %.5f roll %.5f pitch %.5f surge-pitch %.5f\n",
+              A0(0, 0) / m, A0(3, 3) / m, A0(4, 4) / m, A0(0, 4) / m);
+  std::vector<double> err(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Matrix6d& A = r.added_mass[2 - i];  // k₀h = 0.2, 0.1, 0.05
+    double e = 0.0;
+    for (auto [k, j] : pairs) e = std::max(e, std::abs(A(k, j) - A0(k, j)) / m);
+    err[i] = e;
+    std::printf(
+        "  k0h %.3f: A/m surge %.5f roll %.5f pitch %.5f surge-pitch %.5f heave %.4f  max |A - "
+        "A(0)|/m %.2e\n",
+        k0h[i], A(0, 0) / m, A(3, 3) / m, A(4, 4) / m, A(0, 4) / m, A(2, 2) / m, e);
+  }
+  // measured: max |A − A(0)|/m 6.6e-3, 2.0e-3, 5.7e-4 at k₀h 0.2, 0.1, 0.05 (≈ k₀^1.8); the
+  // Richardson limit of the three, with the order they show, is A(0) within 1e-5 m
+  EXPECT_GT(err[0] / err[1], 3.0);
+  EXPECT_GT(err[1] / err[2], 3.0);
+  const double p = std::log2(err[1] / err[2]);
+  for (auto [k, j] : pairs) {
+    const double a1 = r.added_mass[1](k, j), a2 = r.added_mass[0](k, j);  // k₀h 0.1, 0.05
+    const double lim = a2 - (a1 - a2) / (std::pow(2.0, p) - 1.0);
+    EXPECT_NEAR(lim, A0(k, j), 1e-4 * m) << "A" << k + 1 << j + 1;
+  }
+  // heave has no limit: it grows like ln(1/k₀), the same step each time k₀ halves (measured
+  // 0.252 m and 0.249 m)
+  const double d1 = r.added_mass[1](2, 2) - r.added_mass[2](2, 2),
+               d2 = r.added_mass[0](2, 2) - r.added_mass[1](2, 2);
+  EXPECT_GT(d1, 0.1 * m);
+  EXPECT_NEAR(d2 / d1, 1.0, 0.05);
+  // the net fluxes: heave's is the waterplane area, the others' nothing
+  EXPECT_NEAR(std::abs(r.zero_frequency_flux[2]), r.zero_frequency_flux.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT(r.zero_frequency_flux.head<2>().cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(r.zero_frequency_flux.tail<3>().cwiseAbs().maxCoeff(), 1e-12);
+}
+
 }  // namespace
