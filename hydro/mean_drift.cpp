@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "ocean/dispersion.h"
 
 namespace seaway::hydro {
 namespace {
@@ -30,6 +31,10 @@ struct Geo {
     double len;
   };
   std::vector<Wl> wl;
+  // the displaced volume, its centroid and the waterplane's moments, r = x − ref (term V)
+  double vol = 0.0;
+  V3 rB = V3::Zero();
+  double wa = 0.0, wx = 0.0, wy = 0.0, wxx = 0.0, wyy = 0.0, wxy = 0.0;
 };
 
 Geo geometry(const DriftInput& r) {
@@ -86,6 +91,30 @@ Geo geometry(const DriftInput& r) {
       g.grad[i].push_back({idx[m], c2.x() * t1 + c2.y() * t2});
     }
   }
+  // volume, centroid and waterplane moments by the divergence theorem over the wetted panels
+  // closed by the waterplane W (z = 0, outward normal +ẑ): V = ∫_S z n_z dS, ∫_V r dV =
+  // ∫_S (r_x z, r_y z, z²/2 − z_ref z) n_z dS, and ∫_W g(x, y) dA = −∫_S g n_z dS (the field
+  // (0, 0, g) has no divergence); integrands of degree ≤ 2, so the edge-midpoint rule is exact
+  // on a flat triangle
+  {
+    V3 first = V3::Zero();
+    for (std::size_t i = 0; i < N; ++i) {
+      const auto& v = r.panel_vertices[i];
+      const double w = g.area[i] / 3.0 * g.n[i].z();
+      for (int m = 0; m < 3; ++m) {
+        const V3 x = 0.5 * (v[m] + v[(m + 1) % 3]), rr = x - r.ref_W;
+        g.vol += w * x.z();
+        first += w * V3(rr.x() * x.z(), rr.y() * x.z(), 0.5 * x.z() * x.z() - r.ref_W.z() * x.z());
+        g.wa -= w;
+        g.wx -= w * rr.x();
+        g.wy -= w * rr.y();
+        g.wxx -= w * rr.x() * rr.x();
+        g.wyy -= w * rr.y() * rr.y();
+        g.wxy -= w * rr.x() * rr.y();
+      }
+    }
+    if (g.vol > 0.0) g.rB = first / g.vol;
+  }
   // waterline: panel edges with both ends on z = 0
   for (std::size_t i = 0; i < N; ++i) {
     const auto& v = r.panel_vertices[i];
@@ -105,6 +134,28 @@ Geo geometry(const DriftInput& r) {
 V3c cross_c(const V3c& a, const V3c& b) {
   return V3c(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
              a.x() * b.y() - a.y() * b.x());
+}
+
+// Pinkster's term V (hydro/mean_drift.h; docs/physics.md "Pinkster's term V"): the mean
+// hydrostatic wrench of the second-order rotation ½Ω² for rotation amplitudes al, about the
+// reference point, world axes
+Vector6d term_v(const Geo& g, const V3c& al, double rho, double grav, double zref) {
+  Eigen::Matrix3d S;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) S(i, j) = 0.5 * (al[i] * std::conj(al[j])).real();
+  const Eigen::Matrix3d Q = 0.5 * (S - S.trace() * Eigen::Matrix3d::Identity());
+  const V3 b = Q.row(2).transpose();  // ∇(Q r)₃ (= Q ẑ, Q symmetric)
+  // ∫_W (Q r)₃ dA, ∫_W (Q r)₃ r_x dA, ∫_W (Q r)₃ r_y dA with r_z = −z_ref on W
+  const double rz = -zref;
+  const double f0 = b.x() * g.wx + b.y() * g.wy + b.z() * rz * g.wa;
+  const double fx = b.x() * g.wxx + b.y() * g.wxy + b.z() * rz * g.wx;
+  const double fy = b.x() * g.wxy + b.y() * g.wyy + b.z() * rz * g.wy;
+  const double rg = rho * grav;
+  const V3 M0 = rg * g.vol * g.rB.cross(V3::UnitZ());
+  Vector6d out = Vector6d::Zero();
+  out[2] = -rg * f0;
+  out.tail<3>() = rg * g.vol * g.rB.cross(b) - rg * V3(fy, -fx, 0.0) - Q * M0;
+  return out;
 }
 
 // the tangential gradient of the panel values φ at panel i
@@ -128,15 +179,40 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
   auto init = [&](DriftTable& t) {
     t.far_field.assign(nb, std::vector<Vector6d>(nw, Vector6d::Zero()));
     t.far_field_conserving = t.far_field;
-    if (d.near_field) t.near_field = t.far_field;
+    if (d.near_field) t.near_field = t.near_field_rotation = t.far_field;
     t.energy_residual.assign(nb, std::vector<double>(nw, 0.0));
     t.motions.assign(nb, std::vector<Vector6c>(nw, Vector6c::Zero()));
   };
   init(out.fixed);
   if (d.has_mass) init(out.free);
+  const bool prescribed = !d.prescribed_motions.empty();
+  if (prescribed) {
+    bool ok = d.has_mass && d.prescribed_motions.size() == nb;
+    for (const auto& row : d.prescribed_motions) ok = ok && row.size() == nw;
+    if (!ok)
+      throw Error(where +
+                  ": mean drift: prescribed_motions: needs has_mass (the stiffness) and one "
+                  "motion per heading and frequency");
+  }
+  if (!d.incident_wave && !prescribed)
+    throw Error(where + ": mean drift: incident_wave off needs prescribed_motions");
+  const double inc = d.incident_wave ? 1.0 : 0.0;
 
+  // finite depth h: the propagating wavenumber k₀ (k₀ tanh k₀h = K) and the vertical
+  // eigenfunction Z(z) = cosh k₀(z+h)/cosh k₀h with ∂_z Z = k₀ tanh k₀(z+h) Z (hydro/mean_drift.h)
+  const bool fd = r.depth_m > 0.0 && std::isfinite(r.depth_m);
+  const double hd = fd ? r.depth_m : 0.0;
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = r.omegas_rad_s[iw], K = w * w / g;
+    const double kw = fd ? ocean::wavenumber(w, hd, g) : K;  // k₀ (deep: K)
+    auto vert = [&](double z) {                              // Z(z), stable for large k₀h
+      return (std::exp(kw * z) + std::exp(-kw * (z + 2.0 * hd))) / (1.0 + std::exp(-2.0 * kw * hd));
+    };
+    auto tz = [&](double z) { return std::tanh(kw * (z + hd)); };
+    // E(q) or e^{−iK…} at a point: deep e^{Kz + i phase}, finite Z(z) e^{i k₀-phase}
+    auto wave = [&](double z, double phase) {
+      return fd ? vert(z) * std::exp(cd(0.0, kw * phase)) : std::exp(cd(K * z, K * phase));
+    };
     const Eigen::MatrixXcd& phi = r.body_potentials[iw];
     // The Kochin function H(θ) = ∫ (∂φ_D/∂n E − φ_D ∂E/∂n) dS panel by panel with the 9-point
     // rule (the centroids q of the 3×3 sub-triangles): K × panel size reaches 1 at the waterline,
@@ -152,6 +228,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
     for (int k = 0; k < nt; ++k) twiddle[k] = std::exp(cd(0.0, dth * k));
     Eigen::MatrixXcd E0(nt, Nb), Hinc(nt, nb);
     std::vector<V3c> E1(std::size_t(nt) * Nb);
+    // finite depth: ∂E/∂ζ = k₀ tanh k₀(ζ+h) E varies across a panel: the moments of t E too
+    Eigen::MatrixXcd E0t(fd ? nt : 0, fd ? Nb : 0);
+    std::vector<V3c> E1t(fd ? std::size_t(nt) * Nb : 0);
     // the incident normal derivative at the quadrature points × area / 9, per heading
     Eigen::MatrixXcd Dq(9 * Nb, nb);
     for (std::size_t h = 0; h < nb; ++h) {
@@ -161,7 +240,14 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         for (int k = 0; k < 9; ++k) {
           const V3& q = geo.q[i][k];
           const V3 x = q - r.ref_W;
-          Dq(9 * i + k, h) = cd(0.0, g / w) *
+          if (fd) {
+            const cd knq =
+                cd(kw * tz(q.z()) * geo.n[i].z(), -kw * (geo.n[i].x() * cb + geo.n[i].y() * sb));
+            Dq(9 * i + k, h) = inc * cd(0.0, g / w) * wave(q.z(), -(x.x() * cb + x.y() * sb)) *
+                               knq * geo.area[i] / 9.0;
+            continue;
+          }
+          Dq(9 * i + k, h) = inc * cd(0.0, g / w) *
                              std::exp(cd(K * q.z(), -K * (x.x() * cb + x.y() * sb))) * kn *
                              geo.area[i] / 9.0;
         }
@@ -172,18 +258,27 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       for (int t = 0; t < nt; ++t) {
         const double th = dth * t, ct = std::cos(th), st = std::sin(th);
         for (std::size_t i = 0; i < Nb; ++i) {
-          cd e0 = 0.0;
-          V3c e1 = V3c::Zero();
+          cd e0 = 0.0, e0t = 0.0;
+          V3c e1 = V3c::Zero(), e1t = V3c::Zero();
           for (int k = 0; k < 9; ++k) {
             const V3& q = geo.q[i][k];
             const V3 x = q - r.ref_W;
-            const cd e = std::exp(cd(K * q.z(), K * (x.x() * ct + x.y() * st)));
+            const cd e = wave(q.z(), x.x() * ct + x.y() * st);
             eq(9 * i + k) = e;
             e0 += e;
             e1 += e * (q - geo.c[i]).cast<cd>();
+            if (fd) {
+              const double tq = tz(q.z());
+              e0t += tq * e;
+              e1t += tq * e * (q - geo.c[i]).cast<cd>();
+            }
           }
           E0(t, i) = e0 / 9.0;
           E1[std::size_t(t) * Nb + i] = e1 / 9.0;
+          if (fd) {
+            E0t(t, i) = e0t / 9.0;
+            E1t[std::size_t(t) * Nb + i] = e1t / 9.0;
+          }
         }
         Hinc.row(t) = eq * Dq;
       }
@@ -204,10 +299,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       std::vector<V3c> gradI(Nb);
       for (std::size_t i = 0; i < Nb; ++i) {
         const V3 x = geo.c[i] - r.ref_W;
-        const cd p =
-            cd(0.0, g / w) * std::exp(cd(K * geo.c[i].z(), -K * (x.x() * cb + x.y() * sb)));
+        const cd p = inc * cd(0.0, g / w) * wave(geo.c[i].z(), -(x.x() * cb + x.y() * sb));
         phiI(i) = p;
-        gradI[i] = p * V3c(cd(0.0, -K * cb), cd(0.0, -K * sb), K);
+        gradI[i] = p * V3c(cd(0.0, -kw * cb), cd(0.0, -kw * sb), fd ? kw * tz(geo.c[i].z()) : K);
         dnI(i) = geo.n[i].cast<cd>().dot(gradI[i]);  // (Eigen's dot conjugates its first)
       }
       // excitation X = −∫ p n dS = iωρ ∫ (φ_I + φ_S) n dS
@@ -215,20 +309,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
       for (int k = 0; k < 6; ++k) {
         cd s = 0.0;
         for (std::size_t i = 0; i < Nb; ++i)
-          s += (phiI(i) + phi(i, 6 + h)) * geo.gn[i][k] * geo.area[i];
+          s += (phiI(i) + inc * phi(i, 6 + h)) * geo.gn[i][k] * geo.area[i];
         X[k] = cd(0.0, w * rho) * s;
       }
       for (int cond = 0; cond < (d.has_mass ? 2 : 1); ++cond) {
         DriftTable& T = cond == 0 ? out.fixed : out.free;
         Vector6c xi = Vector6c::Zero();
-        if (cond == 1) {
+        if (cond == 1 && prescribed) {
+          xi = d.prescribed_motions[h][iw];
+        } else if (cond == 1) {
           const Eigen::Matrix<cd, 6, 6> Asys =
               -w * w * d.mass.cast<cd>() + Z + d.stiffness.cast<cd>();
           xi = Asys.partialPivLu().solve(X);
         }
         T.motions[h][iw] = xi;
         // disturbance potential and its normal derivative
-        Eigen::VectorXcd phD = phi.col(6 + h);
+        Eigen::VectorXcd phD = inc * phi.col(6 + h);
         Eigen::VectorXcd dnD = -dnI;
         for (int j = 0; j < 6; ++j) {
           const cd u = cd(0.0, w) * xi[j];
@@ -236,7 +332,15 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           for (std::size_t i = 0; i < Nb; ++i) dnD(i) += u * geo.gn[i][j];
         }
         // --- far field (Maruo 1960, Newman 1967) ---
-        const cd ff = (w / g) * std::sqrt(K / (2.0 * kPi)) * std::exp(cd(0.0, kPi / 4));
+        // finite depth: G's far field −2πi c Z(z) Z(ζ) H₀⁽²⁾(k₀R) (hydro/green_function_depth.h)
+        // gives f = (ω/g) c / √(2πk₀) e^{iπ/4} H (deep: c = k₀ = K)
+        double cfd = K;
+        if (fd) {
+          const double e2 = std::exp(-2.0 * kw * hd), sech2 = 4.0 * e2 / ((1.0 + e2) * (1.0 + e2));
+          cfd = kw * kw / (K + hd * kw * kw * sech2);
+        }
+        const cd ff = fd ? (w / g) * cfd / std::sqrt(2.0 * kPi * kw) * std::exp(cd(0.0, kPi / 4))
+                         : (w / g) * std::sqrt(K / (2.0 * kPi)) * std::exp(cd(0.0, kPi / 4));
         // per panel: the normal velocity of the motion at the centroid and of the rotation
         // across the panel, and the tangential gradient of φ_D
         std::vector<cd> un(Nb);
@@ -249,7 +353,8 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           grad[i] = tangential_gradient(geo, phD, i);
         }
         // the panel sum of H at one direction from the moments e0, e1 (the incident part apart)
-        auto kochin = [&](double ct, double st, std::size_t i, const cd& e0, const V3c& e1) {
+        auto kochin = [&](double ct, double st, std::size_t i, const cd& e0, const V3c& e1,
+                          const cd& e0t, const V3c& e1t) {
           const V3 n = geo.n[i];
           const cd kap = cd(K * n.z(), K * (n.x() * ct + n.y() * st));
           // Σ u_rot · ((q − c) × n) E(q) / 9 = u_rot · (e1 × n)
@@ -257,6 +362,11 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
                         e1.x() * n.y() - e1.y() * n.x());
           const cd dn = un[i] * e0 + urot.cwiseProduct(e1n).sum();
           const cd ph = phD(i) * e0 + grad[i].cwiseProduct(e1).sum();
+          if (fd) {  // ∂E/∂n = (k₀ t(ζ) n_z + i k₀ n_h · (cos θ, sin θ)) E
+            const cd pht = phD(i) * e0t + grad[i].cwiseProduct(e1t).sum();
+            return (dn - cd(0.0, kw * (n.x() * ct + n.y() * st)) * ph - kw * n.z() * pht) *
+                   geo.area[i];
+          }
           return (dn - kap * ph) * geo.area[i];
         };
         Eigen::VectorXcd f(nt), fp(nt);
@@ -264,7 +374,9 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           const double th = dth * t, ct = std::cos(th), st = std::sin(th);
           cd H = -Hinc(t, h);
           for (std::size_t i = 0; i < Nb; ++i)
-            H += kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i]);
+            H += fd ? kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i], E0t(t, i),
+                             E1t[std::size_t(t) * Nb + i])
+                    : kochin(ct, st, i, E0(t, i), E1[std::size_t(t) * Nb + i], 0.0, V3c::Zero());
           f(t) = ff * H;
         }
         // f(β) the same sums at θ = β; f′ (for the yaw moment) by differentiating the
@@ -272,17 +384,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         // reach about K × the body's radius, far below nt/2)
         cd Hb = 0.0;
         for (std::size_t i = 0; i < Nb; ++i) {
-          cd e0 = 0.0, ei = 0.0;
-          V3c e1 = V3c::Zero();
+          cd e0 = 0.0, ei = 0.0, e0t = 0.0;
+          V3c e1 = V3c::Zero(), e1t = V3c::Zero();
           for (int k = 0; k < 9; ++k) {
             const V3& qp = geo.q[i][k];
             const V3 x = qp - r.ref_W;
-            const cd eq = std::exp(cd(K * qp.z(), K * (x.x() * cb + x.y() * sb)));
+            const cd eq = wave(qp.z(), x.x() * cb + x.y() * sb);
             e0 += eq / 9.0;
             e1 += eq * (qp - geo.c[i]).cast<cd>() / 9.0;
             ei += eq * Dq(9 * i + k, h);
+            if (fd) {
+              const double tq = tz(qp.z());
+              e0t += tq * eq / 9.0;
+              e1t += tq * eq * (qp - geo.c[i]).cast<cd>() / 9.0;
+            }
           }
-          Hb += kochin(cb, sb, i, e0, e1) - ei;
+          Hb += kochin(cb, sb, i, e0, e1, e0t, e1t) - ei;
         }
         // c_m = (1/nt) Σ_t f_t e^{−imθ_t}, m = 0 … nt−1 (m > nt/2 stands for m − nt), and
         // f′(θ) = Σ_m i m c_m e^{imθ} (the Nyquist term, which has no derivative, left out);
@@ -313,15 +430,22 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           Im += (fp(t) * std::conj(f(t))).imag() * dth;
         }
         const cd em = std::exp(cd(0.0, -kPi / 4));
-        const double cross = 2.0 * std::sqrt(2.0 * kPi / K) * (em * fb).real();
+        const double cross = 2.0 * std::sqrt(2.0 * kPi / kw) * (em * fb).real();
+        // finite depth: every momentum flux × γ = 1 + 2k₀h/sinh 2k₀h = 2c_g/c_p (the depth
+        // integral of the flux of waves with the vertical structure Z; docs/physics.md "Mean
+        // drift in finite depth"), K → k₀ in the stationary-phase factors; deep: γ = 1
+        const double gam =
+            fd ? 1.0 + (2.0 * kw * hd > 700.0 ? 0.0 : 2.0 * kw * hd / std::sinh(2.0 * kw * hd))
+               : 1.0;
+        const double rg = gam * rho * g;
         Vector6d F = Vector6d::Zero();
-        F[0] = -(rho * g / 4.0) * (I2c + cb * cross);
-        F[1] = -(rho * g / 4.0) * (I2s + sb * cross);
-        F[5] = (rho * g / K) *
-               (0.25 * Im - 0.5 * std::sqrt(2.0 * kPi / K) * (cd(0.0, 1.0) * em * fbp).real());
+        F[0] = -(rg / 4.0) * (I2c + cb * cross);
+        F[1] = -(rg / 4.0) * (I2s + sb * cross);
+        F[5] = (rg / kw) *
+               (0.25 * Im - 0.5 * std::sqrt(2.0 * kPi / kw) * (cd(0.0, 1.0) * em * fbp).real());
         T.far_field[h][iw] = F;
-        F[0] = (rho * g / 4.0) * (cb * I2 - I2c);
-        F[1] = (rho * g / 4.0) * (sb * I2 - I2s);
+        F[0] = (rg / 4.0) * (cb * I2 - I2c);
+        F[1] = (rg / 4.0) * (sb * I2 - I2s);
         T.far_field_conserving[h][iw] = F;
         T.energy_residual[h][iw] = I2 > 0 ? std::abs(I2 + cross) / I2 : 0.0;
 
@@ -350,8 +474,7 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
         for (const auto& s : geo.wl) {
           const std::size_t i = s.panel;
           const V3 x = s.mid - r.ref_W;
-          const cd pI =
-              cd(0.0, g / w) * std::exp(cd(K * s.mid.z(), -K * (x.x() * cb + x.y() * sb)));
+          const cd pI = inc * cd(0.0, g / w) * wave(s.mid.z(), -(x.x() * cb + x.y() * sb));
           const cd pD = phD(i) + (s.mid - geo.c[i]).cast<cd>().dot(gradD[i]);
           const cd zeta = cd(0.0, -w / g) * (pI + pD);
           const cd X3 = xt.z() + cross_c(al, x.cast<cd>()).z();
@@ -359,12 +482,20 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
           if (nh.norm() < 1e-9) continue;
           add(s.mid, -0.25 * rho * g * std::norm(zeta - X3) * s.len * geo.n[i] / nh.norm());
         }
-        // IV: ½ Re{α × conj(W⁽¹⁾)}, W⁽¹⁾ = −ω² M ξ
+        // IV: ½ Re{α × conj(W⁽¹⁾)}, W⁽¹⁾ = −ω² M ξ (prescribed motions: the pressure's first-
+        // order wrench X − Z ξ − C ξ, which the equation of motion makes −ω² M ξ)
         if (cond == 1) {
-          const Vector6c W1 = -w * w * d.mass.cast<cd>() * xi;
+          const Vector6c W1 = prescribed ? Vector6c(X - Z * xi - d.stiffness.cast<cd>() * xi)
+                                         : Vector6c(-w * w * d.mass.cast<cd>() * xi);
           const V3c F1 = W1.head<3>(), M1 = W1.tail<3>();
           Fn.head<3>() += 0.5 * cross_c(al, F1.conjugate()).real();
           Fn.tail<3>() += 0.5 * cross_c(al, M1.conjugate()).real();
+          // V: the second-order rotation's hydrostatic wrench (heave, roll, pitch)
+          if (d.second_order_rotation) {
+            const Vector6d Fv = term_v(geo, al, rho, g, r.ref_W.z());
+            T.near_field_rotation[h][iw] = Fv;
+            Fn += Fv;
+          }
         }
         T.near_field[h][iw] = Fn;
       }
