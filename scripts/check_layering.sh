@@ -34,7 +34,8 @@ for m in "${!allowed[@]}"; do
   [ -d "$m" ] || continue
   while IFS= read -r line; do
     file="${line%%:*}"
-    dep="$(sed -E 's/.*#include "([a-z_]+)\/.*/\1/' <<<"${line#*:}")"
+    dep="${line#*#include \"}"  # the module: what the include names before its first /
+    dep="${dep%%/*}"
     [ "$dep" = "$m" ] && continue
     case " ${allowed[$m]} " in *" $dep "*) continue ;; esac
     echo "layering: $file includes $dep/ (a $m file may include: ${allowed[$m]:-nothing})"
@@ -45,13 +46,10 @@ done
 # 2. no cycle inside a module (sub-folders such as config/hydrodb are modules of their own)
 for m in core ocean buoyancy hydro engine sim config config/hydrodb net render apps; do
   [ -d "$m" ] || continue
-  edges="$(for f in "$m"/*.h "$m"/*.cpp "$m"/*.inc; do
-    [ -e "$f" ] || continue
-    a="$(basename "$f")"; a="${a%.*}"
-    { grep -Eo "^#include \"$m/[a-z0-9_]+\.(h|inc)\"" "$f" || true; } |
-      sed -E "s|.*\"$m/([a-z0-9_]+)\..*|\1|" |
-      while read -r b; do if [ "$a" != "$b" ]; then echo "$a $b"; fi; done
-  done | sort -u)"
+  # one grep for the module's files (file:include) turned into "a b" lines, a ≠ b
+  edges="$(grep -EoH "^#include \"$m/[a-z0-9_]+\.(h|inc)\"" "$m"/*.h "$m"/*.cpp "$m"/*.inc 2>/dev/null |
+    sed -E "s|^$m/([a-z0-9_]+)\.[a-z]+:#include \"$m/([a-z0-9_]+)\..*|\1 \2|" |
+    awk '$1 != $2' | sort -u || true)"
   [ -n "$edges" ] || continue
   if ! out="$(tsort <<<"$edges" 2>&1 >/dev/null)" || [ -n "$out" ]; then
     echo "layering: $m/ has a cycle among its files:"
