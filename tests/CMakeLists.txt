@@ -20,6 +20,9 @@ target_compile_definitions(seaway_test_pch PRIVATE ${test_defs})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(test_opts -Wno-stringop-overflow -Wno-array-bounds)
 endif()
+# The test sources at -O1: most of a test file's compile time is the optimiser's on GoogleTest's
+# expansions (-ftime-report: 60 %), and the code a test exercises is in the libraries, at -O3.
+list(APPEND test_opts -O1)
 target_compile_options(seaway_test_pch PRIVATE ${test_opts})
 target_precompile_headers(seaway_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
