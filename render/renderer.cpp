@@ -690,13 +690,13 @@ void Renderer::draw(const SceneView& view) {
   }
   glBindVertexArray(0);
 
+  // the frame into the default framebuffer: resolved (MSAA) or copied as it is; with fxaa the
+  // anti-aliasing pass then goes over it, writing only the pixels on edges (it discards the flat)
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (I.fxaa) {
-    // the frame as it is, then the anti-aliasing pass over it, which writes only the pixels on
-    // edges (the flat ones it discards)
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
@@ -711,13 +711,7 @@ void Renderer::draw(const SceneView& view) {
     glBindTexture(GL_TEXTURE_2D, 0);
     glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
-  } else {
-    // resolve the multisample buffer into the default framebuffer
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("draw");
 }
 
