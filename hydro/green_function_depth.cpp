@@ -168,8 +168,7 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth_m) : K_(K), h_(depth_m
 double FiniteDepthGreen::vertical(double z) const {
   if (inf_) return 0.0;
   if (static_) return 1.0;
-  // cosh k₀(z+h)/cosh k₀h = (e^{k₀z} + e^{−k₀(z+2h)}) / (1 + e^{−2k₀h})
-  return (std::exp(k0_ * z) + std::exp(-k0_ * (z + 2.0 * h_))) / (1.0 + std::exp(-2.0 * k0_ * h_));
+  return vertical_eigenfunction(k0_, h_, z);
 }
 
 DepthWaveGreen FiniteDepthGreen::wave(double R, double z, double zeta) const {

@@ -58,6 +58,7 @@
 // the defining integral written independently in tests/hydro/green_function_depth_test.cpp, over
 // 0 ≤ R/h ≤ 4, −1 ≤ z/h, ζ/h ≤ 0 (z + ζ ≤ −0.002h), 0.05 ≤ Kh ≤ 40; measured numbers in
 // docs/validation.md ("Finite depth").
+#include <cmath>
 #include <complex>
 #include <vector>
 
@@ -67,6 +68,12 @@ namespace seaway::hydro {
 struct DepthWaveGreen {
   std::complex<double> G, dG_dR, dG_dz, dG_dzeta;
 };
+
+/// The vertical eigenfunction of the propagating mode, cosh k₀(z+h)/cosh k₀h, in a form stable
+/// for large k₀h: (e^{k₀z} + e^{−k₀(z+2h)}) / (1 + e^{−2k₀h}).
+inline double vertical_eigenfunction(double k0, double h, double z) {
+  return (std::exp(k0 * z) + std::exp(-k0 * (z + 2.0 * h))) / (1.0 + std::exp(-2.0 * k0 * h));
+}
 
 /// The finite-depth wave part for one (K, h): the roots and quadrature tabulated at
 /// construction (a few µs), then any number of evaluations (thread-safe, const).

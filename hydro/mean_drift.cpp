@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "hydro/green_function_depth.h"
 #include "ocean/dispersion.h"
 
 namespace seaway::hydro {
@@ -204,10 +205,8 @@ MeanDrift mean_drift(const DriftInput& r, const MeanDriftOptions& d, const std::
   const double hd = fd ? r.depth_m : 0.0;
   for (std::size_t iw = 0; iw < nw; ++iw) {
     const double w = r.omegas_rad_s[iw], K = w * w / g;
-    const double kw = fd ? ocean::wavenumber(w, hd, g) : K;  // k₀ (deep: K)
-    auto vert = [&](double z) {                              // Z(z), stable for large k₀h
-      return (std::exp(kw * z) + std::exp(-kw * (z + 2.0 * hd))) / (1.0 + std::exp(-2.0 * kw * hd));
-    };
+    const double kw = fd ? ocean::wavenumber(w, hd, g) : K;                   // k₀ (deep: K)
+    auto vert = [&](double z) { return vertical_eigenfunction(kw, hd, z); };  // Z(z)
     auto tz = [&](double z) { return std::tanh(kw * (z + hd)); };
     // E(q) or e^{−iK…} at a point: deep e^{Kz + i phase}, finite Z(z) e^{i k₀-phase}
     auto wave = [&](double z, double phase) {
