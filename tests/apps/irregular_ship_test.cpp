@@ -7,6 +7,11 @@
 // length, and so must the vertical motion at the bridge and the relative motion at the bow.
 // Roll in bow-quartering seas is printed, not judged: its viscous damping is nonlinear in the
 // physics and linearised in the linear model (docs/physics.md §9, "Limits").
+// The physics runs at `seaway irregular`'s default step, 0.02 s, as a user's run does (the
+// command's check, 20 steps or more in the sea's shortest encounter period, passes at both
+// headings). Against the towing tank's default 0.005 s, at four times the cost, heave σ moves
+// from +0.23 to +0.47 % of the linear model in head seas and from +0.34 to +0.45 % at 135°,
+// pitch from +0.09 to +0.11 % and from −0.49 to −0.48 %: a small part of the ±7 % band.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -31,6 +36,7 @@ IrregularStudy ship120_in(double heading_deg) {
   req.base.components = 64;
   req.seeds = 3;
   req.jobs = 2;
+  req.towing.substep_s = 0.02;
   req.quiet = true;
   req.points = {{"bridge", Eigen::Vector3d(-45, 0, 15)}, {"bow", Eigen::Vector3d(55, 0, 5)}};
   return run_irregular_study(req);
