@@ -13,7 +13,8 @@
 //                      50 frames: 6 ms of CPU a frame that no running scene has)
 //   wake_only          wakes, no whitecaps
 //   *_draw             draw + read back only (the view built once, outside the timing)
-//   wake_and_foam_fxaa the frame without MSAA, anti-aliased by the FXAA pass instead
+//   wake_and_foam_fxaa the frame without MSAA, anti-aliased by the two FXAA passes
+//                      instead (drive's default)
 //   wake_and_foam_no_aa the frame without any anti-aliasing
 //   boxes_*            the same scene with the ships drawn as before the visual models (the
 //                      physics mesh in two flat tones and ship120_visual.obj's boxes): the

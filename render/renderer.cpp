@@ -92,7 +92,9 @@ struct Renderer::Impl {
   bool fxaa;
   int fb_w = 0, fb_h = 0;
   GLuint fbo = 0, color_rb = 0, depth_rb = 0;
-  GLuint color_tex = 0, fxaa_prog = 0;  // with fxaa: the frame as a texture, and its pass
+  // with fxaa: the frame as a texture, and the two passes that draw it anti-aliased into the
+  // default framebuffer (whose depth buffer holds their edge mask)
+  GLuint color_tex = 0, fxaa_edge_prog = 0, fxaa_prog = 0;
   GLuint sky_prog = 0, water_prog = 0, mesh_prog = 0, overlay_prog = 0;
   GLuint wake_prog = 0, spray_prog = 0, light_prog = 0;
   GLuint light_vao = 0, light_vbo = 0;
@@ -122,7 +124,7 @@ struct Renderer::Impl {
   Impl(GlContext& c, int s, bool f) : ctx(c), samples(s), fxaa(f) {}
 
   // (re)allocates the multisample colour and depth buffers for a w×h framebuffer (with fxaa:
-  // a single-sample colour texture the anti-aliasing pass reads)
+  // a single-sample colour texture the anti-aliasing passes read)
   void allocate(int w, int h) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     if (fxaa) {
@@ -164,7 +166,21 @@ Renderer::Renderer(GlContext& ctx, int samples, bool fxaa)
   glGenRenderbuffers(1, &I.depth_rb);
   glGenTextures(1, &I.color_tex);
   I.allocate(w, h);
-  if (fxaa) I.fxaa_prog = program(shaders::kSkyVertex, shaders::kFxaaFragment, "fxaa");
+  if (fxaa) {
+    // the passes keep their edge mask in the default framebuffer's depth buffer (both contexts
+    // ask for one of 24 bits)
+    GLint depth_bits = 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
+    if (depth_bits < 16)
+      throw Error("renderer: FXAA needs a depth buffer in the default framebuffer (it has " +
+                  std::to_string(depth_bits) + " bits); use --aa msaa or none");
+    const std::string common = shaders::kFxaaNeighbourhood;
+    I.fxaa_edge_prog =
+        program(shaders::kSkyVertex, common + shaders::kFxaaEdgeFragment, "fxaa edges");
+    I.fxaa_prog = program(shaders::kSkyVertex, common + shaders::kFxaaFragment, "fxaa");
+  }
 
   I.sky_prog = program(shaders::kSkyVertex, with_sky(shaders::kSkyFragment), "sky");
   I.water_prog =
@@ -299,7 +315,10 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(1, &I.color_rb);
   glDeleteRenderbuffers(1, &I.depth_rb);
   glDeleteTextures(1, &I.color_tex);
-  if (I.fxaa_prog) glDeleteProgram(I.fxaa_prog);
+  if (I.fxaa) {
+    glDeleteProgram(I.fxaa_edge_prog);
+    glDeleteProgram(I.fxaa_prog);
+  }
   glDeleteFramebuffers(1, &I.fbo);
 }
 
@@ -690,27 +709,36 @@ void Renderer::draw(const SceneView& view) {
   }
   glBindVertexArray(0);
 
-  // the frame into the default framebuffer: resolved (MSAA) or copied as it is; with fxaa the
-  // anti-aliasing pass then goes over it, writing only the pixels on edges (it discards the flat)
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // the frame into the default framebuffer: with fxaa by the two anti-aliasing passes
+  // (shaders.h), the copy with the edge mask in the depth, then the edges; else resolved (MSAA)
+  // or copied as it is
   if (I.fxaa) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, w, h);
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glUseProgram(I.fxaa_prog);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, I.color_tex);
+    glBindVertexArray(I.empty_vao);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_ALWAYS);
+    glUseProgram(I.fxaa_edge_prog);
+    glUniform1i(glGetUniformLocation(I.fxaa_edge_prog, "u_color"), 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_GREATER);  // drawn at depth 1: only where the mask is 0
+    glUseProgram(I.fxaa_prog);
     glUniform1i(glGetUniformLocation(I.fxaa_prog, "u_color"), 0);
     glUniform2f(glGetUniformLocation(I.fxaa_prog, "u_texel"), 1.0f / float(w), 1.0f / float(h));
-    glBindVertexArray(I.empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   check_gl("draw");
 }

@@ -394,32 +394,58 @@ void main() { o_color = vec4(0.02, 0.02, 0.02, 1.0); }
 // edge's mean (the edge's two ends); a pixel on the side of the nearer end that is not its own
 // takes a share 0.5 − d/(d₁ + d₂) of its neighbour across the edge (bilinear filtering blends
 // them), so long near-horizontal steps turn into ramps; and a pixel standing out of its
-// neighbourhood (sub-pixel detail) at least a share by how much. Flat regions cost five fetches:
-// the frame is first copied as it is (a blit), and a flat pixel is discarded, which on llvmpipe
-// is what ends a shader early (it runs both sides of an `if`, but skips the rest of a block
-// whose pixels are all discarded).
-inline constexpr const char* kFxaaFragment = R"(#version 330 core
-in vec2 v_ndc;
+// neighbourhood (sub-pixel detail) at least a share by how much.
+//
+// Two passes, so that a flat pixel costs five fetches and nothing else: the first copies the
+// frame and writes the depth 0 on an edge and 1 where the pixel is flat; the second, the
+// anti-aliasing proper, is drawn at depth 1 with the test GREATER, so llvmpipe's early depth
+// test skips its shading on every block without an edge. (On llvmpipe an `if` does not skip
+// work, both sides run; a `discard` does, but a shader that can discard takes llvmpipe's slow
+// path on every block: a full-screen pass that discards at once costs 16 ms of CPU at 1280×720,
+// one that writes a constant 2.5.)
+inline constexpr const char* kFxaaNeighbourhood = R"(#version 330 core
 uniform sampler2D u_color;
-uniform vec2 u_texel;  // 1 / size
 out vec4 o_color;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+// the pixel and its four neighbours by unfiltered texel fetches (much cheaper than filtered on
+// llvmpipe): the centre's colour, then the lumas m, n, s, e, w
+ivec2 px, hi_px;
+vec3 cm;
+float m, n, s, e, w, lo, hi, range;
+void neighbourhood() {
+  px = ivec2(gl_FragCoord.xy);
+  hi_px = textureSize(u_color, 0) - 1;
+  cm = texelFetch(u_color, px, 0).rgb;
+  m = luma(cm);
+  n = luma(texelFetch(u_color, min(px + ivec2(0, 1), hi_px), 0).rgb);
+  s = luma(texelFetch(u_color, max(px - ivec2(0, 1), ivec2(0)), 0).rgb);
+  e = luma(texelFetch(u_color, min(px + ivec2(1, 0), hi_px), 0).rgb);
+  w = luma(texelFetch(u_color, max(px - ivec2(1, 0), ivec2(0)), 0).rgb);
+  lo = min(m, min(min(n, s), min(e, w)));
+  hi = max(m, max(max(n, s), max(e, w)));
+  range = hi - lo;
+}
+bool on_edge() { return range >= max(0.0625, 0.125 * hi); }
+)";
+
+// the first pass: the copy, and the edge mask in the depth
+inline constexpr const char* kFxaaEdgeFragment = R"(
+void main() {
+  neighbourhood();
+  o_color = vec4(cm, 1.0);
+  gl_FragDepth = on_edge() ? 0.0 : 1.0;
+}
+)";
+
+// the second pass: run only where the first found an edge
+inline constexpr const char* kFxaaFragment = R"(
+uniform vec2 u_texel;  // 1 / size
 float luma_at(vec2 uv) { return luma(texture(u_color, uv).rgb); }
 const int kSteps = 6;
 const float kStep[6] = float[](1.0, 1.5, 2.0, 2.0, 4.0, 8.0);
 void main() {
-  // the neighbourhood by unfiltered texel fetches (much cheaper than filtered on llvmpipe)
-  ivec2 px = ivec2(gl_FragCoord.xy), hi_px = textureSize(u_color, 0) - 1;
+  neighbourhood();
   vec2 uv = (vec2(px) + 0.5) * u_texel;
-  vec3 cm = texelFetch(u_color, px, 0).rgb;
-  float m = luma(cm);
-  float n = luma(texelFetch(u_color, min(px + ivec2(0, 1), hi_px), 0).rgb);
-  float s = luma(texelFetch(u_color, max(px - ivec2(0, 1), ivec2(0)), 0).rgb);
-  float e = luma(texelFetch(u_color, min(px + ivec2(1, 0), hi_px), 0).rgb);
-  float w = luma(texelFetch(u_color, max(px - ivec2(1, 0), ivec2(0)), 0).rgb);
-  float lo = min(m, min(min(n, s), min(e, w))), hi = max(m, max(max(n, s), max(e, w)));
-  float range = hi - lo;
-  if (range < max(0.0625, 0.125 * hi)) discard;  // the copied pixel stays
   float nw = luma(texelFetch(u_color, clamp(px + ivec2(-1, 1), ivec2(0), hi_px), 0).rgb);
   float ne = luma(texelFetch(u_color, clamp(px + ivec2(1, 1), ivec2(0), hi_px), 0).rgb);
   float sw = luma(texelFetch(u_color, clamp(px + ivec2(-1, -1), ivec2(0), hi_px), 0).rgb);
