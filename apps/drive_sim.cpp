@@ -158,6 +158,10 @@ std::size_t DriveSim::spawn(const std::string& hull_name) {
   spec.hull = hull;
   spec.actuators = std::move(design.actuators);
   spec.database = std::move(design.database);
+  if (spec.database) {  // said as the scenario reader says it of the scenario's own vessels
+    const std::string w = sim::database_depth_warning(*spec.database, sw_->field().depth_m(), name);
+    if (!w.empty()) std::fprintf(stderr, "seaway: warning: drive: spawn: %s\n", w.c_str());
+  }
   spec.x_m = spot->x();
   spec.y_m = spot->y();
   spec.heading_rad = psi;

@@ -15,6 +15,7 @@
 #include "sim/linear_metrics.h"
 #include "sim/metrics.h"
 #include "sim/recorder.h"
+#include "sim/scenario_world.h"
 
 namespace seaway::config {
 
@@ -574,6 +575,9 @@ Scenario read_scenario(const nlohmann::json& j, const std::string& file,
         }
       }
     }
+    // a database for another water depth than the sea's is used as it is: said, once here
+    for (const std::string& w : sim::database_depth_warnings(s))
+      std::fprintf(stderr, "seaway: warning: %s: %s\n", file.c_str(), w.c_str());
   }
   return s;
 }

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "buoyancy/hydrostatics.h"
 #include "core/error.h"
 #include "ocean/angles.h"
 #include "ocean/constants.h"
+#include "ocean/dispersion.h"
 #include "sim/restraint.h"
 
 namespace seaway::sim {
@@ -99,6 +101,61 @@ std::vector<std::string> time_step_warnings(const Scenario& s, const ocean::Wave
       }
     }
   }
+  return out;
+}
+
+namespace {
+bool is_deep(double depth_m) { return !(depth_m > 0.0) || !std::isfinite(depth_m); }
+// the lowest frequency of a database's axes (where the depth matters most: kh smallest); ∞ none
+double lowest_omega(const hydro::Database& db) {
+  double w = std::numeric_limits<double>::infinity();
+  if (!db.omegas_rad_s.empty()) w = std::min(w, db.omegas_rad_s.front());
+  if (!db.excitation_omegas_rad_s.empty()) w = std::min(w, db.excitation_omegas_rad_s.front());
+  return w;
+}
+}  // namespace
+
+double database_depth_mismatch(const hydro::Database& db, double sea_depth_m) {
+  const double w = lowest_omega(db);
+  if (!(w > 0.0) || !std::isfinite(w)) return 0.0;
+  const double g = db.gravity_m_s2;
+  const double h_db = is_deep(db.depth_m) ? ocean::kDeepWater : db.depth_m;
+  const double h_sea = is_deep(sea_depth_m) ? ocean::kDeepWater : sea_depth_m;
+  if (h_db == h_sea) return 0.0;
+  // ω² = g k tanh kh (ocean/dispersion.h) at each depth
+  return std::abs(ocean::wavenumber(w, h_sea, g) / ocean::wavenumber(w, h_db, g) - 1.0);
+}
+
+std::string database_depth_warning(const hydro::Database& db, double sea_depth_m,
+                                   const std::string& vessel) {
+  const double d = database_depth_mismatch(db, sea_depth_m);
+  if (!(d > kDepthMismatch)) return {};
+  auto depth = [](double h) {
+    if (is_deep(h)) return std::string("deep water");
+    char b[64];
+    std::snprintf(b, sizeof b, "%g m deep", h);
+    return std::string(b);
+  };
+  char line[768];
+  std::snprintf(line, sizeof line,
+                "vessel '%s': its hydrodynamic database (%s) is for %s and the sea is %s: at the "
+                "database's lowest frequency, %.3g rad/s, the wave number differs by %.0f %%; its "
+                "radiation, excitation and drift stay those of its own depth (a computed database "
+                "takes its depth from hydrodynamics.panel_method.depth_m, an imported one from its "
+                "file)",
+                vessel.c_str(), db.label.c_str(), depth(db.depth_m).c_str(),
+                depth(sea_depth_m).c_str(), lowest_omega(db), 100.0 * d);
+  return line;
+}
+
+std::vector<std::string> database_depth_warnings(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const auto* list : {&s.vessels, &s.traffic})
+    for (const VesselSpec& v : *list) {
+      if (!v.database) continue;
+      std::string w = database_depth_warning(*v.database, s.sea.depth_m, v.name);
+      if (!w.empty()) out.push_back(std::move(w));
+    }
   return out;
 }
 

@@ -45,6 +45,28 @@ inline constexpr double kMinSubstepsPerPeriod = 20.0;
 std::vector<std::string> time_step_warnings(const Scenario& s, const ocean::WaveField& field);
 std::vector<std::string> time_step_warnings(const Scenario& s);
 
+/// A database counts as for another depth than the sea's when the wave number at its lowest
+/// frequency differs by more than this share between the two depths.
+inline constexpr double kDepthMismatch = 0.01;
+
+/// The relative difference |k_sea/k_db − 1| of the wave number at the database's lowest
+/// frequency ω (of its radiation and excitation axes) between the sea's depth and the
+/// database's (ω² = g k tanh kh at each, the database's g; depth ∞, ≤ 0 or absent: deep).
+/// 0 for the same depth, and where both are deep for that ω.
+double database_depth_mismatch(const hydro::Database& db, double sea_depth_m);
+
+/// One warning line when vessel's database is for another water depth than the sea
+/// (database_depth_mismatch > kDepthMismatch), else empty. Text: "vessel 'ship120': its
+/// hydrodynamic database (strip theory) is for deep water and the sea is 12 m deep: at the
+/// database's lowest frequency, 0.21 rad/s, the wave number differs by 136 %; its radiation,
+/// excitation and drift stay those of its own depth (a computed database takes its depth from
+/// hydrodynamics.panel_method.depth_m, an imported one from its file)".
+std::string database_depth_warning(const hydro::Database& db, double sea_depth_m,
+                                   const std::string& vessel);
+
+/// database_depth_warning of every vessel and traffic ship of s with a database, in file order.
+std::vector<std::string> database_depth_warnings(const Scenario& s);
+
 /// The world options of a scenario: its time step, added-mass Coriolis and database pressure
 /// drag settings; pool: vessels' stages in parallel (nullptr: serial).
 engine::WorldOptions scenario_world_options(const Scenario& s, ThreadPool* pool = nullptr);
